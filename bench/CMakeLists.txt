@@ -1,0 +1,1 @@
+# Benchmarks: Google Benchmark micro-benchmarks and whole-scenario runs (kicklab bench ...).

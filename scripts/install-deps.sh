@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that kicklab's build, tests and benchmarks need. Idempotent: quiet and
+# quick when everything is already there. Run as root (or with sudo available).
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libode-dev            # physics, the engine rcssserver3d uses (0.16, double precision)
+  libeigen3-dev         # linear algebra
+  libasio-dev           # networking (standalone asio)
+  libcli11-dev          # command line
+  libfmt-dev libspdlog-dev
+  nlohmann-json3-dev    # JSON (bench output, histories)
+  libtomlplusplus-dev   # TOML (data files: robots, simulator settings, parameters)
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev  # libFuzzer targets
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps: done"

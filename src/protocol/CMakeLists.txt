@@ -1,0 +1,1 @@
+kicklab_library(protocol DEPS kicklab_sexp fmt::fmt)

@@ -1,0 +1,1 @@
+kicklab_library(referee DEPS kicklab_sim kicklab_protocol)

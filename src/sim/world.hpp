@@ -1,0 +1,95 @@
+#pragma once
+// The physical world: ODE bodies for the field, goals, ball and robots, stepped one 20 ms cycle at a time.
+// It knows nothing of teams, play modes or the network: the server and the referee drive it. Robot models
+// come from robot::RobotModel (immutable); this class holds only state.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "robot/model.hpp"
+#include "sim/spec.hpp"
+
+namespace kicklab::sim {
+
+using RobotId = std::size_t;  // stable for a robot's lifetime; ids are not reused within one World
+
+struct ForceReading {
+  bool touching = false;                             // FRP is sent only while in contact
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // force-weighted contact centre, body-local frame
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // summed contact force (N), body-local frame
+};
+
+// What a robot's perceptors read after a step, in SI units (the protocol layer converts to degrees).
+struct RobotSensors {
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   // torso angular velocity, torso-local, rad/s
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();  // (v - v_prev)/dt - g, torso-local, m/s^2
+  std::vector<double> joint_angles;                 // rad, in the model's joint order
+  std::vector<ForceReading> forces;                 // in the model's force_sensors order
+};
+
+// A contact seen in the last step that the referee cares about.
+struct ContactEvent {
+  enum class Other { Ball, Robot, Ground, Obstacle } other = Other::Ground;
+  RobotId robot = 0;
+  std::size_t body = 0;
+  RobotId other_robot = 0;  // when other == Robot
+};
+
+class World {
+ public:
+  World(SimSpec spec, std::uint64_t seed);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const SimSpec& spec() const;
+  double time() const;  // simulated seconds since construction
+
+  // Robots. A new robot is built upright with every joint at 0 and its torso at torso_position, facing
+  // yaw (rad about world z; 0 = the robot's forward axis +y along world +y, as rcssserver3d's RSG builds it).
+  RobotId add_robot(const robot::RobotModel& model, const Eigen::Vector3d& torso_position, double yaw = 0.0);
+  void remove_robot(RobotId id);
+  bool has_robot(RobotId id) const;
+  std::vector<RobotId> robots() const;
+  const robot::RobotModel& model(RobotId id) const;
+
+  // Hinge effector: target velocity in rad/s, clamped to +-max_speed; ignored (returns false) when the joint
+  // angle is not strictly inside its stops, as rcssserver3d does. Persists until changed.
+  bool set_joint_velocity(RobotId id, std::size_t joint, double rad_per_s);
+
+  // beam / trainer move: the whole robot is moved rigidly, torso upright with absolute yaw (rad about world
+  // z, same convention as add_robot), all velocities zeroed.
+  void place_robot(RobotId id, const Eigen::Vector3d& torso_position, double yaw);
+  // trainer pos: translate rigidly keeping the orientation, zero velocities, do not wake a sleeping robot.
+  void translate_robot(RobotId id, const Eigen::Vector3d& torso_position);
+
+  Eigen::Isometry3d body_pose(RobotId id, std::size_t body) const;  // world frame
+  Eigen::Isometry3d torso_pose(RobotId id) const;
+  Eigen::Vector3d torso_velocity(RobotId id) const;
+  const RobotSensors& sensors(RobotId id) const;  // as of the last step
+
+  // Ball.
+  void set_ball_position(const Eigen::Vector3d& p);  // wakes it; velocities unchanged
+  void set_ball_velocity(const Eigen::Vector3d& v);  // also zeroes the angular velocity
+  Eigen::Vector3d ball_position() const;
+  Eigen::Vector3d ball_velocity() const;
+  Eigen::Isometry3d ball_pose() const;
+
+  // One cycle: drag, collision, the ODE step(s) of the physics mode, then sensor update.
+  void step();
+  const std::vector<ContactEvent>& contacts() const;  // of the last step
+
+  // Wall-clock seconds spent inside ODE's step function (dWorldStep/dWorldQuickStep) since construction.
+  double ode_seconds() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace kicklab::sim

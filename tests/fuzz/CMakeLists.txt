@@ -1,0 +1,1 @@
+# libFuzzer targets (clang), added with the protocol decoders.

@@ -1,0 +1,1 @@
+kicklab_test(layering DEPS)

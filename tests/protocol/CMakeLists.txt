@@ -1,0 +1,1 @@
+kicklab_test(protocol DEPS kicklab_protocol)

@@ -1,0 +1,1 @@
+kicklab_test(referee DEPS kicklab_referee)

@@ -1,0 +1,1 @@
+kicklab_test(robot DEPS kicklab_robot)

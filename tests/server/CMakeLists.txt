@@ -1,0 +1,1 @@
+kicklab_test(server DEPS kicklab_server)

@@ -1,0 +1,1 @@
+kicklab_test(sexp DEPS kicklab_sexp)

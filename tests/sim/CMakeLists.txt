@@ -1,0 +1,1 @@
+kicklab_test(sim DEPS kicklab_sim)
