@@ -60,6 +60,23 @@ struct LineSegment {
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
 };
 
+// An axis-aligned box (a static collider or a detector volume).
+struct BoxSpec {
+  std::string name;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();      // full edge lengths
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // centre
+};
+
+// One goal in its own frame (goal.rsg): origin at the goal centre (z = goal_height / 2), local +x points
+// into the field through the opening. The left goal sits at (-centre_x, 0, centre_z) as is; the right one
+// at (+centre_x, 0, centre_z) rotated 180 degrees about z.
+struct GoalSpec {
+  double centre_x = 15.3;
+  double centre_z = 0.4;
+  std::vector<BoxSpec> colliders;  // posts, back wall, crossbar: obstacles surface (default handler)
+  BoxSpec detector;                // goal box: a sensor volume (RecorderHandler), makes no contacts
+};
+
 struct FieldSpec {
   double length = 30.0;
   double width = 20.0;
@@ -75,6 +92,8 @@ struct FieldSpec {
   ContactSurface obstacles;  // goal posts, crossbar, back wall, outer walls (the default handler)
   std::vector<NamedPoint> flags;     // corner flags and goal-post tops, as seen in vision
   std::vector<LineSegment> lines;    // field lines seen in vision (incl. the centre-circle chords)
+  GoalSpec goal;                     // geometry of each goal (goal-local frame)
+  std::vector<BoxSpec> walls;        // outer walls, world frame, obstacles surface
 };
 
 struct VisionSpec {
@@ -111,8 +130,14 @@ class SpecError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Loads a spec file (TOML); an unknown key is an error naming the file and the key.
+// Loads a spec file (TOML); an unknown key or a value of the wrong type is an error naming the file and the
+// key path. A key the file leaves out keeps its value in `base`, so a small file can override a full one
+// (load_sim_spec(small, default_sim_spec())). The struct defaults are rcssserver3d's scalars, but the
+// contact surfaces, flags, lines, goal and walls exist only in data/sim/rcssserver3d.toml: start from
+// default_sim_spec(), not SimSpec{}, to get a complete world. An array
+// (flags, lines, goal colliders, walls) given in the file replaces the base's array as a whole.
 SimSpec load_sim_spec(const std::filesystem::path& file);
+SimSpec load_sim_spec(const std::filesystem::path& file, const SimSpec& base);
 // data/sim/rcssserver3d.toml
 SimSpec default_sim_spec();
 
