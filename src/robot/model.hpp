@@ -5,6 +5,7 @@
 //
 // Frames: the robot frame is rcssserver3d's: x = right, y = forward, z = up, with the robot upright and
 // every joint at 0. Positions are relative to the torso centre.
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <stdexcept>
@@ -33,6 +34,9 @@ struct BodySpec {
   double mass = 0.0;                                   // kg
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // centre, relative to the torso centre
   bool has_collider = false;                           // collides with ground, ball, other robots, goals
+  // Joints (indices into RobotModel::joints) the referee freezes when this box is in a self-collision
+  // (rcssserver3d's addSCFreezeJointEffName: the effectors of the box's limb). Empty for most bodies.
+  std::vector<std::size_t> freeze_joints;
 };
 
 struct JointSpec {
@@ -86,6 +90,9 @@ struct RobotModel {
   std::vector<VisiblePart> visible_parts;
   std::size_t camera_body = 0;     // vision is taken at this body's centre (the head)
   HingeParams hinge;
+  // Body pairs the referee's geometric self-collision test skips (thigh-torso, shank-thigh, foot-shank,
+  // toe-foot). ODE itself never collides two parts of one robot.
+  std::vector<std::array<std::size_t, 2>> no_self_collision;
   double linear_drag = 0.01;   // F = -linear_drag * v on every body, each step
   double angular_drag = 0.01;  // tau = -angular_drag * w
 
@@ -94,6 +101,8 @@ struct RobotModel {
   std::size_t joint_by_perceptor(std::string_view name) const;
   std::size_t joint_by_effector(std::string_view name) const;
   std::size_t body_by_name(std::string_view name) const;
+  // Index of a force sensor (FRP) by name ("rf", "lf1"); npos when unknown.
+  std::size_t force_sensor_by_name(std::string_view name) const;
   double total_mass() const;
 };
 
@@ -103,7 +112,10 @@ class ModelError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Loads a model file (TOML). Unknown keys are errors.
+// Loads a model file (TOML, format in data/robots/nao_type0.toml). Unknown keys, values of the wrong type,
+// missing required keys and references to unknown bodies, joints or sensors are ModelErrors naming the
+// file and the key path ("joints[3].child"). Joint limits are in degrees in the file (min_deg, max_deg)
+// and radians here; axes are normalized.
 RobotModel load_robot_model(const std::filesystem::path& file);
 
 // The Nao of heterogeneous type 0..4 from data/robots/ (KICKLAB_DATA_DIR unless data_dir is given).

@@ -90,6 +90,9 @@ class TomlReader {
     }
   }
 
+  // The raw node of `key` (nullptr if absent), marked as read: for shapes the helpers above do not cover.
+  const toml::node* node(std::string_view key) { return find(key); }
+
   // Throws naming the first key that was never read.
   void finish() const;
 
