@@ -1,1 +1,1 @@
-kicklab_library(protocol DEPS kicklab_sexp fmt::fmt)
+kicklab_library(protocol DEPS kicklab_sexp fmt::fmt Eigen3::Eigen)

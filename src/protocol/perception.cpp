@@ -1,0 +1,358 @@
+#include "protocol/perception.hpp"
+
+#include <iterator>
+
+#include <fmt/format.h>
+
+#include "sexp/number.hpp"
+#include "sexp/reader.hpp"
+
+namespace kicklab::protocol {
+
+// --- parsing -----------------------------------------------------------------------------------------
+
+namespace {
+
+using sexp::Value;
+
+[[noreturn]] void fail(const Value& at, const std::string& what) { throw ParseError(at.offset(), what); }
+
+std::string_view atom_or_fail(const Value& v, std::string_view what) {
+  if (!v.is_atom()) fail(v.valid() ? v : Value(), std::string(what) + ": expected an atom");
+  return v.atom();
+}
+
+double number(const Value& v, std::string_view what) {
+  if (!v.is_atom()) throw ParseError(v.offset(), std::string(what) + ": expected a number");
+  const auto d = sexp::to_double(v.atom());
+  if (!d) throw ParseError(v.offset(), std::string(what) + ": not a number '" + std::string(v.atom()) + "'");
+  return *d;
+}
+
+int integer(const Value& v, std::string_view what) {
+  if (!v.is_atom()) throw ParseError(v.offset(), std::string(what) + ": expected an integer");
+  const auto i = sexp::to_int(v.atom());
+  if (!i) throw ParseError(v.offset(), std::string(what) + ": not an integer '" + std::string(v.atom()) + "'");
+  return *i;
+}
+
+// (name a b c) with three numbers.
+Eigen::Vector3d vec3(const Value& list, std::string_view what) {
+  if (!list.is_list() || list.size() != 4) fail(list, std::string(what) + ": expected (" + std::string(what) + " x y z)");
+  return {number(list[1], what), number(list[2], what), number(list[3], what)};
+}
+
+// A named sub-list that must exist: (n name) -> the list.
+Value need(const Value& parent, std::string_view name) {
+  const Value v = parent.find(name);
+  if (!v.valid()) fail(parent, std::string(parent.head()) + ": missing (" + std::string(name) + " ...)");
+  return v;
+}
+
+// (n <name>)
+std::string_view name_of(const Value& item) {
+  const Value n = need(item, "n");
+  if (n.size() != 2) fail(n, "(n <name>) expected");
+  return atom_or_fail(n[1], "n");
+}
+
+Polar polar(const Value& pol) {
+  if (!pol.is_list() || pol.head() != "pol" || pol.size() != 4) fail(pol, "expected (pol d theta phi)");
+  return {number(pol[1], "pol"), number(pol[2], "pol"), number(pol[3], "pol")};
+}
+
+// An object seen: (NAME (pol d t p)).
+Polar object_polar(const Value& item) {
+  if (item.size() != 2) fail(item, "expected (" + std::string(item.head()) + " (pol d t p))");
+  return polar(item[1]);
+}
+
+See parse_see(const Value& see) {
+  See out;
+  for (Value item = see.first().next(); item.valid(); item = item.next()) {
+    if (!item.is_list()) fail(item, "See: expected a list");
+    const std::string_view head = item.head();
+    if (head.empty()) fail(item, "See: item without a name");
+    if (head == "P") {
+      SeenPlayer player;
+      for (Value part = item.first().next(); part.valid(); part = part.next()) {
+        if (!part.is_list()) fail(part, "P: expected a list");
+        const std::string_view ph = part.head();
+        if (ph == "team") {
+          if (part.size() != 2) fail(part, "P: (team <name>) expected");
+          player.team = atom_or_fail(part[1], "team");
+        } else if (ph == "id") {
+          if (part.size() != 2) fail(part, "P: (id <unum>) expected");
+          player.id = integer(part[1], "id");
+        } else {
+          if (ph.empty()) fail(part, "P: body part without a name");
+          player.parts.push_back(SeenPart{std::string(ph), object_polar(part)});
+        }
+      }
+      out.players.push_back(std::move(player));
+    } else if (head == "L") {
+      if (item.size() != 3) fail(item, "L: expected (L (pol ...) (pol ...))");
+      out.lines.push_back(SeenLine{polar(item[1]), polar(item[2])});
+    } else {
+      out.objects.push_back(SeenObject{std::string(head), object_polar(item)});
+    }
+  }
+  return out;
+}
+
+GameStatePercept parse_gs(const Value& gs) {
+  GameStatePercept out;
+  bool have_pm = false;
+  for (Value item = gs.first().next(); item.valid(); item = item.next()) {
+    if (!item.is_list() || item.size() != 2) fail(item, "GS: expected (<key> <value>)");
+    const std::string_view key = item.head();
+    const Value val = item[1];
+    if (key == "unum") {
+      out.unum = integer(val, "unum");
+    } else if (key == "team") {
+      const auto side = parse_side(atom_or_fail(val, "team"));
+      if (!side) fail(val, "GS: team must be left or right");
+      out.team = side;
+    } else if (key == "sl") {
+      out.score_left = integer(val, "sl");
+    } else if (key == "sr") {
+      out.score_right = integer(val, "sr");
+    } else if (key == "t") {
+      out.game_time = number(val, "t");
+    } else if (key == "pm") {
+      out.play_mode = atom_or_fail(val, "pm");
+      have_pm = true;
+    } else {
+      fail(item, "GS: unknown key '" + std::string(key) + "'");
+    }
+  }
+  if (!have_pm) fail(gs, "GS: missing (pm ...)");
+  return out;
+}
+
+// (hear [team] time self|direction message): the team label is there when LabelMessages is on.
+HearPercept parse_hear(const Value& hear) {
+  HearPercept out;
+  Value v = hear.first().next();
+  if (hear.size() == 5) {
+    out.team = atom_or_fail(v, "hear team");
+    v = v.next();
+  } else if (hear.size() != 4) {
+    fail(hear, "hear: expected (hear [team] time self|direction message)");
+  }
+  out.time = number(v, "hear time");
+  v = v.next();
+  if (v.is_atom() && v.atom() == "self") {
+    out.self = true;
+  } else {
+    out.direction_deg = number(v, "hear direction");
+  }
+  v = v.next();
+  out.message = atom_or_fail(v, "hear message");
+  return out;
+}
+
+}  // namespace
+
+const JointPercept* Perception::joint(std::string_view name) const {
+  for (const auto& j : joints)
+    if (j.name == name) return &j;
+  return nullptr;
+}
+
+const ForcePercept* Perception::force(std::string_view name) const {
+  for (const auto& f : forces)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+Perception parse_perception(std::string_view message) {
+  sexp::Document doc;
+  if (const sexp::Error e = doc.parse(message)) throw ParseError(e.offset, std::string(sexp::error_name(e.code)));
+  Perception p;
+  p.joints.reserve(24);
+  p.order.reserve(32);
+  for (const Value& item : doc.roots()) {
+    if (!item.is_list()) fail(item, "expected a list at the top level");
+    const std::string_view head = item.head();
+    if (head.empty()) fail(item, "item without a name");
+    if (head == "HJ") {
+      const Value ax = need(item, "ax");
+      if (ax.size() != 2) fail(ax, "HJ: (ax <deg>) expected");
+      p.joints.push_back(JointPercept{std::string(name_of(item)), number(ax[1], "ax")});
+      p.order.push_back(PerceptKind::Joint);
+    } else if (head == "time") {
+      const Value now = need(item, "now");
+      if (now.size() != 2) fail(now, "time: (now <t>) expected");
+      p.time = number(now[1], "now");
+      p.order.push_back(PerceptKind::Time);
+    } else if (head == "GS") {
+      p.game_state = parse_gs(item);
+      p.order.push_back(PerceptKind::GameState);
+    } else if (head == "GYR") {
+      p.gyro = VectorPercept{std::string(name_of(item)), vec3(need(item, "rt"), "rt")};
+      p.order.push_back(PerceptKind::Gyro);
+    } else if (head == "ACC") {
+      p.accel = VectorPercept{std::string(name_of(item)), vec3(need(item, "a"), "a")};
+      p.order.push_back(PerceptKind::Accel);
+    } else if (head == "FRP") {
+      p.forces.push_back(
+          ForcePercept{std::string(name_of(item)), vec3(need(item, "c"), "c"), vec3(need(item, "f"), "f")});
+      p.order.push_back(PerceptKind::Force);
+    } else if (head == "See") {
+      p.see = parse_see(item);
+      p.order.push_back(PerceptKind::See);
+    } else if (head == "hear") {
+      p.hear.push_back(parse_hear(item));
+      p.order.push_back(PerceptKind::Hear);
+    } else {
+      p.unknown.emplace_back(head);
+      p.order.push_back(PerceptKind::Unknown);
+    }
+  }
+  return p;
+}
+
+// --- writing -----------------------------------------------------------------------------------------
+// rcssserver3d prints every float with std::fixed and precision 2 ("-0.00" included); fmt's "{:.2f}" is
+// the same printf-style rounding of the exact binary value, so the two agree digit for digit.
+
+namespace {
+
+void vec(std::string& out, const Eigen::Vector3d& v) {
+  fmt::format_to(std::back_inserter(out), "{:.2f} {:.2f} {:.2f}", v.x(), v.y(), v.z());
+}
+
+void pol(std::string& out, const Polar& p) {
+  fmt::format_to(std::back_inserter(out), "(pol {:.2f} {:.2f} {:.2f})", p.distance, p.theta_deg, p.phi_deg);
+}
+
+}  // namespace
+
+void PerceptionWriter::time(double now) { fmt::format_to(std::back_inserter(out_), "(time (now {:.2f}))", now); }
+
+void PerceptionWriter::game_state(const GameStatePercept& gs) {
+  out_ += "(GS ";
+  if (gs.unum) fmt::format_to(std::back_inserter(out_), "(unum {}) ", *gs.unum);
+  if (gs.team) {
+    out_ += "(team ";
+    out_ += side_name_lower(*gs.team);
+    out_ += ") ";
+  }
+  fmt::format_to(std::back_inserter(out_), "(sl {}) (sr {}) (t {:.2f}) (pm {}))", gs.score_left, gs.score_right,
+                 gs.game_time, gs.play_mode);
+}
+
+void PerceptionWriter::hear(const HearPercept& h) {
+  out_ += "(hear ";
+  if (!h.team.empty()) {
+    out_ += h.team;
+    out_ += ' ';
+  }
+  if (h.self) {
+    fmt::format_to(std::back_inserter(out_), "{:.2f} self {})", h.time, h.message);
+  } else {
+    fmt::format_to(std::back_inserter(out_), "{:.2f} {:.2f} {})", h.time, h.direction_deg, h.message);
+  }
+}
+
+void PerceptionWriter::gyro(std::string_view name, const Eigen::Vector3d& deg_per_s) {
+  fmt::format_to(std::back_inserter(out_), "(GYR (n {}) (rt ", name);
+  vec(out_, deg_per_s);
+  out_ += "))";
+}
+
+void PerceptionWriter::accel(std::string_view name, const Eigen::Vector3d& m_per_s2) {
+  fmt::format_to(std::back_inserter(out_), "(ACC (n {}) (a ", name);
+  vec(out_, m_per_s2);
+  out_ += "))";
+}
+
+void PerceptionWriter::joint(std::string_view name, double angle_deg) {
+  fmt::format_to(std::back_inserter(out_), "(HJ (n {}) (ax {:.2f}))", name, angle_deg);
+}
+
+void PerceptionWriter::force(std::string_view name, const Eigen::Vector3d& center, const Eigen::Vector3d& force) {
+  fmt::format_to(std::back_inserter(out_), "(FRP (n {}) (c ", name);
+  vec(out_, center);
+  out_ += ") (f ";
+  vec(out_, force);
+  out_ += "))";
+}
+
+void PerceptionWriter::see(const See& see) {
+  // rcssserver3d's order: static objects and the ball, then players, then lines.
+  out_ += "(See";
+  for (const SeenObject& o : see.objects) {
+    out_ += " (";
+    out_ += o.name;
+    out_ += ' ';
+    pol(out_, o.pol);
+    out_ += ')';
+  }
+  for (const SeenPlayer& pl : see.players) {
+    fmt::format_to(std::back_inserter(out_), " (P (team {}) (id {})", pl.team, pl.id);
+    for (const SeenPart& part : pl.parts) {
+      out_ += " (";
+      out_ += part.name;
+      out_ += ' ';
+      pol(out_, part.pol);
+      out_ += ')';
+    }
+    out_ += ')';
+  }
+  for (const SeenLine& l : see.lines) {
+    out_ += " (L ";
+    pol(out_, l.a);
+    out_ += ' ';
+    pol(out_, l.b);
+    out_ += ')';
+  }
+  out_ += ')';
+}
+
+std::string write_perception(const Perception& p) {
+  std::string out;
+  out.reserve(1024 + 48 * p.joints.size());
+  PerceptionWriter w(out);
+  std::size_t hear = 0, joint = 0, force = 0;
+  for (const PerceptKind k : p.order) {
+    switch (k) {
+      case PerceptKind::Time:
+        if (p.time) w.time(*p.time);
+        break;
+      case PerceptKind::GameState:
+        if (p.game_state) w.game_state(*p.game_state);
+        break;
+      case PerceptKind::Hear:
+        if (hear < p.hear.size()) w.hear(p.hear[hear++]);
+        break;
+      case PerceptKind::Gyro:
+        if (p.gyro) w.gyro(p.gyro->name, p.gyro->value);
+        break;
+      case PerceptKind::Accel:
+        if (p.accel) w.accel(p.accel->name, p.accel->value);
+        break;
+      case PerceptKind::Joint:
+        if (joint < p.joints.size()) {
+          w.joint(p.joints[joint].name, p.joints[joint].angle_deg);
+          ++joint;
+        }
+        break;
+      case PerceptKind::Force:
+        if (force < p.forces.size()) {
+          w.force(p.forces[force].name, p.forces[force].center, p.forces[force].force);
+          ++force;
+        }
+        break;
+      case PerceptKind::See:
+        if (p.see) w.see(*p.see);
+        break;
+      case PerceptKind::Unknown:
+        break;  // only the name was kept: an unknown item cannot be written back
+    }
+  }
+  return out;
+}
+
+}  // namespace kicklab::protocol
