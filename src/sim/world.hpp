@@ -65,17 +65,29 @@ class World {
   // beam / trainer move: the whole robot is moved rigidly, torso upright with absolute yaw (rad about world
   // z, same convention as add_robot), all velocities zeroed.
   void place_robot(RobotId id, const Eigen::Vector3d& torso_position, double yaw);
+  // rcssserver3d samples the accelerometer ((v - v_prev)/dt - g) at the start of each step, in
+  // PrePhysicsUpdate. A trainer command or an init move happens before that sample, so the next ACC already
+  // sees the zeroed velocity (BeforeAccelSample, what place_robot does). A queued beam runs after the
+  // sample, so the next ACC still sees the old velocity and the one after it sees the jump
+  // (AfterAccelSample): free fall -> beam gives 0.00, then 9.81... as recorded in types.txt.
+  enum class MoveTiming { BeforeAccelSample, AfterAccelSample };
+  void place_robot(RobotId id, const Eigen::Vector3d& torso_position, double yaw, MoveTiming timing);
   // trainer pos: translate rigidly keeping the orientation, zero velocities, do not wake a sleeping robot.
   void translate_robot(RobotId id, const Eigen::Vector3d& torso_position);
 
   Eigen::Isometry3d body_pose(RobotId id, std::size_t body) const;  // world frame
   Eigen::Isometry3d torso_pose(RobotId id) const;
   Eigen::Vector3d torso_velocity(RobotId id) const;
+  bool robot_enabled(RobotId id) const;  // false while every body of it is auto-disabled (asleep)
+  double joint_angle(RobotId id, std::size_t joint) const;  // rad, now (not as of the last step)
   const RobotSensors& sensors(RobotId id) const;  // as of the last step
 
   // Ball.
   void set_ball_position(const Eigen::Vector3d& p);  // wakes it; velocities unchanged
-  void set_ball_velocity(const Eigen::Vector3d& v);  // also zeroes the angular velocity
+  void set_ball_velocity(const Eigen::Vector3d& v);  // also zeroes the angular velocity; does not wake it
+  void set_ball_angular_velocity(const Eigen::Vector3d& w);
+  Eigen::Vector3d ball_angular_velocity() const;
+  bool ball_enabled() const;  // false while ODE has it auto-disabled (asleep)
   Eigen::Vector3d ball_position() const;
   Eigen::Vector3d ball_velocity() const;
   Eigen::Isometry3d ball_pose() const;

@@ -1,0 +1,665 @@
+// The physical world on ODE, set up and stepped as rcssserver3d 0.7.3 does (spec sections 1, 3, 4, 5):
+// drag before the step, collision, one dWorldStep of 20 ms (or QuickSteps in Fast mode), sensors after.
+//
+// Collision is done pair by pair instead of through an ODE space: the scene is a handful of known kinds
+// (ground plane, a few static boxes, one ball, robots whose own parts never collide), so testing robot
+// bounding boxes against each other and their parts against the plane is cheaper than any space, and
+// keeps the step free of allocation.
+#include "sim/world.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <ode/ode.h>
+
+#include "sim/contact_surface_mix.hpp"
+#include "sim/feedback_pool.hpp"
+#include "sim/field_obstacles.hpp"
+#include "sim/ode_runtime.hpp"
+
+namespace kicklab::sim {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+Vec3 to_vec(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+Mat3 to_mat(const dReal* r) {  // dMatrix3 is 3x4 row-major
+  Mat3 m;
+  m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+  return m;
+}
+
+void to_ode(const Mat3& m, dMatrix3 r) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r[i * 4 + j] = m(i, j);
+    r[i * 4 + 3] = 0.0;
+  }
+}
+
+Mat3 yaw_rotation(double yaw) { return Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix(); }
+
+struct Aabb {
+  double v[6] = {0, 0, 0, 0, 0, 0};  // minx maxx miny maxy minz maxz, as ODE
+  bool overlaps(const Aabb& o) const {
+    return v[0] <= o.v[1] && o.v[0] <= v[1] && v[2] <= o.v[3] && o.v[2] <= v[3] && v[4] <= o.v[5] &&
+           o.v[4] <= v[5];
+  }
+  void grow(const Aabb& o) {
+    for (int i = 0; i < 6; i += 2) {
+      v[i] = std::min(v[i], o.v[i]);
+      v[i + 1] = std::max(v[i + 1], o.v[i + 1]);
+    }
+  }
+};
+
+Aabb geom_aabb(dGeomID g) {
+  Aabb a;
+  dGeomGetAABB(g, a.v);
+  return a;
+}
+
+bool body_awake(dBodyID b) { return b != nullptr && dBodyIsEnabled(b) != 0; }
+
+void set_mass(dBodyID body, const robot::Shape& shape, double mass) {
+  dMass m;
+  switch (shape.kind) {
+    case robot::ShapeKind::Box:
+      dMassSetBoxTotal(&m, mass, shape.box_size.x(), shape.box_size.y(), shape.box_size.z());
+      break;
+    case robot::ShapeKind::Sphere:
+      dMassSetSphereTotal(&m, mass, shape.radius);
+      break;
+    case robot::ShapeKind::Capsule:
+      dMassSetCapsuleTotal(&m, mass, 3, shape.radius, shape.length);  // axis z, as ODE's capsule geom
+      break;
+  }
+  dBodySetMass(body, &m);
+}
+
+dGeomID make_geom(const robot::Shape& shape) {
+  switch (shape.kind) {
+    case robot::ShapeKind::Box:
+      return dCreateBox(nullptr, shape.box_size.x(), shape.box_size.y(), shape.box_size.z());
+    case robot::ShapeKind::Sphere:
+      return dCreateSphere(nullptr, shape.radius);
+    case robot::ShapeKind::Capsule:
+      return dCreateCapsule(nullptr, shape.radius, shape.length);
+  }
+  return nullptr;
+}
+
+// The four pair kinds a robot part can be in, for events and precomputed surfaces.
+enum class PairKind { RobotGround, RobotObstacle, RobotBall, RobotRobot, BallGround, BallObstacle };
+
+}  // namespace
+
+struct World::Impl {
+  struct Collider {
+    dGeomID geom = nullptr;
+    dBodyID body_id = nullptr;
+    std::size_t body = 0;
+    int sensor = -1;  // force sensor index of this body, or -1
+    Aabb aabb;
+  };
+
+  struct Robot {
+    RobotId id = 0;
+    robot::RobotModel model;
+    std::vector<dBodyID> bodies;
+    std::vector<dJointID> joints;
+    std::vector<Collider> colliders;
+    Aabb aabb;           // union of the colliders', refreshed each collision pass
+    bool awake = false;  // any body enabled, refreshed each collision pass
+    RobotSensors sensors;
+    // Accelerometer state (see step()): the torso velocity of the previous sample.
+    Vec3 acc_last_velocity = Vec3::Zero();
+    bool acc_primed = false;
+    bool acc_override = false;  // a beam after the sample: the next sample still sees these
+    Vec3 acc_override_velocity = Vec3::Zero();
+    Mat3 acc_override_rotation = Mat3::Identity();
+    // Force sensor accumulation over the contacts of one step (world frame).
+    std::vector<Vec3> force_sum, centre_sum;
+    std::vector<double> force_weight;
+    std::vector<int> contact_count;
+  };
+
+  struct SensorContact {
+    Robot* robot = nullptr;
+    int sensor = -1;
+    bool first = true;  // the sensor's body is body1 of the contact joint (its force is f1)
+    dJointFeedback* feedback = nullptr;
+    Vec3 position = Vec3::Zero();
+  };
+
+  SimSpec spec;
+  std::uint64_t seed = 0;
+  dWorldID world = nullptr;
+  dJointGroupID contact_group = nullptr;
+  dGeomID ground = nullptr;
+  std::vector<dGeomID> obstacles;
+  std::vector<Aabb> obstacle_aabbs;
+  dBodyID ball_body = nullptr;
+  dGeomID ball_geom = nullptr;
+  std::vector<std::unique_ptr<Robot>> robots;  // in creation order
+  RobotId next_id = 0;
+  double time = 0.0;
+  double ode_seconds = 0.0;
+  std::vector<ContactEvent> events;
+  std::vector<dContact> contact_buffer;
+  std::vector<SensorContact> sensor_contacts;
+  FeedbackPool feedback;
+  dSurfaceParameters surfaces[6]{};
+
+  explicit Impl(SimSpec s, std::uint64_t sd) : spec(std::move(s)), seed(sd) {
+    ensure_ode_for_this_thread();
+    const PhysicsSpec& ph = spec.physics;
+    world = dWorldCreate();
+    dWorldSetGravity(world, ph.gravity.x(), ph.gravity.y(), ph.gravity.z());
+    dWorldSetCFM(world, ph.world_cfm);
+    dWorldSetERP(world, ph.world_erp);
+    dWorldSetContactSurfaceLayer(world, ph.contact_surface_layer);
+    dWorldSetAutoDisableFlag(world, ph.auto_disable ? 1 : 0);
+    if (ph.mode == PhysicsMode::Fast) dWorldSetQuickStepNumIterations(world, ph.fast_iterations);
+    contact_group = dJointGroupCreate(0);
+    contact_buffer.resize(static_cast<std::size_t>(std::max(1, ph.max_contacts)));
+
+    surfaces[static_cast<int>(PairKind::RobotGround)] = mix_surfaces(spec.robot_surface, spec.field.ground);
+    surfaces[static_cast<int>(PairKind::RobotObstacle)] = mix_surfaces(spec.robot_surface, spec.field.obstacles);
+    surfaces[static_cast<int>(PairKind::RobotBall)] = mix_surfaces(spec.robot_surface, spec.ball.surface);
+    surfaces[static_cast<int>(PairKind::RobotRobot)] = mix_surfaces(spec.robot_surface, spec.robot_surface);
+    surfaces[static_cast<int>(PairKind::BallGround)] = mix_surfaces(spec.ball.surface, spec.field.ground);
+    surfaces[static_cast<int>(PairKind::BallObstacle)] = mix_surfaces(spec.ball.surface, spec.field.obstacles);
+
+    ground = dCreatePlane(nullptr, 0, 0, 1, 0);
+    for (const ObstacleBox& b : field_obstacle_boxes(spec.field)) {
+      dGeomID g = dCreateBox(nullptr, b.size.x(), b.size.y(), b.size.z());
+      dGeomSetPosition(g, b.centre.x(), b.centre.y(), b.centre.z());
+      obstacles.push_back(g);
+      obstacle_aabbs.push_back(geom_aabb(g));
+    }
+
+    ball_body = dBodyCreate(world);
+    dMass m;
+    dMassSetSphereTotal(&m, spec.ball.mass, spec.ball.radius);
+    dBodySetMass(ball_body, &m);
+    dBodySetPosition(ball_body, 0.0, 0.0, spec.ball.radius);
+    ball_geom = dCreateSphere(nullptr, spec.ball.radius);
+    dGeomSetBody(ball_geom, ball_body);
+  }
+
+  ~Impl() {
+    dJointGroupEmpty(contact_group);
+    for (auto& r : robots) destroy_robot_bodies(*r);
+    dGeomDestroy(ball_geom);
+    for (dGeomID g : obstacles) dGeomDestroy(g);
+    dGeomDestroy(ground);
+    dJointGroupDestroy(contact_group);
+    dWorldDestroy(world);
+  }
+
+  static void destroy_robot_bodies(Robot& r) {
+    for (Collider& c : r.colliders) dGeomDestroy(c.geom);
+    for (dJointID j : r.joints) dJointDestroy(j);
+    for (dBodyID b : r.bodies) dBodyDestroy(b);
+    r.colliders.clear();
+    r.joints.clear();
+    r.bodies.clear();
+  }
+
+  Robot& robot(RobotId id) {
+    for (auto& r : robots)
+      if (r->id == id) return *r;
+    throw std::out_of_range("sim::World: no robot with id " + std::to_string(id));
+  }
+  const Robot& robot(RobotId id) const { return const_cast<Impl*>(this)->robot(id); }
+
+  RobotId add_robot(const robot::RobotModel& model, const Vec3& torso_position, double yaw) {
+    ensure_ode_for_this_thread();
+    auto r = std::make_unique<Robot>();
+    r->id = next_id++;
+    r->model = model;
+    const Mat3 rot = yaw_rotation(yaw);
+    dMatrix3 R;
+    to_ode(rot, R);
+    std::vector<int> body_sensor(model.bodies.size(), -1);
+    for (std::size_t s = 0; s < model.force_sensors.size(); ++s)
+      body_sensor.at(model.force_sensors[s].body) = static_cast<int>(s);
+    for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+      const robot::BodySpec& bs = model.bodies[i];
+      dBodyID b = dBodyCreate(world);
+      const Vec3 p = torso_position + rot * bs.position;
+      dBodySetPosition(b, p.x(), p.y(), p.z());
+      dBodySetRotation(b, R);
+      set_mass(b, bs.shape, bs.mass);
+      r->bodies.push_back(b);
+      if (bs.has_collider) {
+        Collider c;
+        c.geom = make_geom(bs.shape);
+        dGeomSetBody(c.geom, b);
+        c.body_id = b;
+        c.body = i;
+        c.sensor = body_sensor[i];
+        r->colliders.push_back(c);
+      }
+    }
+    const robot::HingeParams& hp = model.hinge;
+    for (const robot::JointSpec& js : model.joints) {
+      dJointID j = dJointCreateHinge(world, nullptr);
+      dJointAttach(j, r->bodies.at(js.child), r->bodies.at(js.parent));  // body1 = child, as the RSG files
+      const Vec3 a = torso_position + rot * js.anchor;
+      const Vec3 ax = rot * js.axis;
+      dJointSetHingeAnchor(j, a.x(), a.y(), a.z());
+      dJointSetHingeAxis(j, ax.x(), ax.y(), ax.z());
+      dJointSetHingeParam(j, dParamLoStop, js.min_angle);
+      dJointSetHingeParam(j, dParamHiStop, js.max_angle);
+      dJointSetHingeParam(j, dParamFMax, js.max_force);
+      dJointSetHingeParam(j, dParamVel, 0.0);
+      dJointSetHingeParam(j, dParamCFM, hp.cfm);
+      dJointSetHingeParam(j, dParamStopCFM, hp.stop_cfm);
+      dJointSetHingeParam(j, dParamStopERP, hp.stop_erp);
+      dJointSetHingeParam(j, dParamFudgeFactor, hp.fudge_factor);
+      dJointSetHingeParam(j, dParamBounce, hp.bounce);
+      r->joints.push_back(j);
+    }
+    const std::size_t ns = model.force_sensors.size();
+    r->sensors.joint_angles.assign(model.joints.size(), 0.0);
+    r->sensors.forces.assign(ns, ForceReading{});
+    r->force_sum.assign(ns, Vec3::Zero());
+    r->centre_sum.assign(ns, Vec3::Zero());
+    r->force_weight.assign(ns, 0.0);
+    r->contact_count.assign(ns, 0);
+    robots.push_back(std::move(r));
+    return robots.back()->id;
+  }
+
+  // --- the step ---------------------------------------------------------------------------------------
+
+  void sample_accelerometers() {
+    const double dt = spec.physics.cycle;
+    for (auto& rp : robots) {
+      Robot& r = *rp;
+      dBodyID torso = r.bodies[0];
+      Vec3 v = to_vec(dBodyGetLinearVel(torso));
+      Mat3 rot = to_mat(dBodyGetRotation(torso));
+      if (r.acc_override) {
+        v = r.acc_override_velocity;
+        rot = r.acc_override_rotation;
+        r.acc_override = false;
+      }
+      if (!r.acc_primed) {  // a new perceptor has no previous velocity: rcssserver3d reads 0 first
+        r.sensors.accel.setZero();
+        r.acc_primed = true;
+      } else {
+        r.sensors.accel = rot.transpose() * ((v - r.acc_last_velocity) / dt - spec.physics.gravity);
+      }
+      r.acc_last_velocity = v;
+    }
+  }
+
+  void apply_drag() {
+    auto drag = [](dBodyID b, double lin, double ang) {
+      if (!dBodyIsEnabled(b)) return;
+      const dReal* v = dBodyGetLinearVel(b);
+      const dReal* w = dBodyGetAngularVel(b);
+      dBodyAddForce(b, -lin * v[0], -lin * v[1], -lin * v[2]);
+      dBodyAddTorque(b, -ang * w[0], -ang * w[1], -ang * w[2]);
+    };
+    drag(ball_body, spec.ball.linear_drag, spec.ball.angular_drag);
+    for (auto& r : robots)
+      for (dBodyID b : r->bodies) drag(b, r->model.linear_drag, r->model.angular_drag);
+  }
+
+  // Collides two geoms and creates up to max_contacts contact joints. c1 / c2 carry the robot side(s).
+  int collide(dGeomID g1, dBodyID b1, Robot* r1, const Collider* c1, dGeomID g2, dBodyID b2, Robot* r2,
+              const Collider* c2, PairKind kind, bool record) {
+    const int n = dCollide(g1, g2, static_cast<int>(contact_buffer.size()), &contact_buffer[0].geom,
+                           sizeof(dContact));
+    for (int i = 0; i < n; ++i) {
+      dContact& c = contact_buffer[static_cast<std::size_t>(i)];
+      c.surface = surfaces[static_cast<int>(kind)];
+      dJointID j = dJointCreateContact(world, contact_group, &c);
+      dJointAttach(j, b1, b2);
+      if (!record) continue;
+      const bool s1 = c1 != nullptr && c1->sensor >= 0;
+      const bool s2 = c2 != nullptr && c2->sensor >= 0;
+      if (s1 || s2) {
+        dJointFeedback* fb = feedback.acquire();
+        dJointSetFeedback(j, fb);
+        const Vec3 pos = to_vec(c.geom.pos);
+        if (s1) sensor_contacts.push_back({r1, c1->sensor, true, fb, pos});
+        if (s2) sensor_contacts.push_back({r2, c2->sensor, false, fb, pos});
+      }
+    }
+    return n;
+  }
+
+  void robot_event(const Robot& r, const Collider& c, ContactEvent::Other other, RobotId other_robot = 0) {
+    ContactEvent e;
+    e.other = other;
+    e.robot = r.id;
+    e.body = c.body;
+    e.other_robot = other_robot;
+    events.push_back(e);
+  }
+
+  // One collision pass. record = keep sensor feedback and events (the last sub-step of a cycle).
+  void collide_all(bool record) {
+    const int max_contacts = static_cast<int>(contact_buffer.size());
+    (void)max_contacts;
+    const bool ball_awake = body_awake(ball_body);
+    const Aabb ball_box = geom_aabb(ball_geom);
+
+    // Ball against the ground and the static boxes.
+    if (ball_awake) {
+      if (ball_box.v[4] <= 0.0)
+        collide(ball_geom, ball_body, nullptr, nullptr, ground, nullptr, nullptr, nullptr, PairKind::BallGround,
+                record);
+      for (std::size_t o = 0; o < obstacles.size(); ++o)
+        if (ball_box.overlaps(obstacle_aabbs[o]))
+          collide(ball_geom, ball_body, nullptr, nullptr, obstacles[o], nullptr, nullptr, nullptr,
+                  PairKind::BallObstacle, record);
+    }
+
+    // Refresh the robots' boxes; a robot whose bodies all sleep makes no contacts with static things
+    // (rcssserver3d sends no FRP while a robot is auto-disabled).
+    for (auto& rp : robots) {
+      Robot& r = *rp;
+      r.awake = false;
+      bool first = true;
+      for (Collider& c : r.colliders) {
+        c.aabb = geom_aabb(c.geom);
+        if (first) {
+          r.aabb = c.aabb;
+          first = false;
+        } else {
+          r.aabb.grow(c.aabb);
+        }
+        r.awake = r.awake || body_awake(c.body_id);
+      }
+      for (dBodyID b : r.bodies) r.awake = r.awake || body_awake(b);
+    }
+
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      Robot& r = *robots[i];
+      if (r.colliders.empty()) continue;
+      if (r.awake) {
+        // Ground.
+        if (r.aabb.v[4] <= 0.0) {
+          for (Collider& c : r.colliders) {
+            if (c.aabb.v[4] > 0.0) continue;
+            if (collide(c.geom, c.body_id, &r, &c, ground, nullptr, nullptr, nullptr, PairKind::RobotGround,
+                        record) > 0 &&
+                record)
+              robot_event(r, c, ContactEvent::Other::Ground);
+          }
+        }
+        // Goals and walls.
+        for (std::size_t o = 0; o < obstacles.size(); ++o) {
+          if (!r.aabb.overlaps(obstacle_aabbs[o])) continue;
+          for (Collider& c : r.colliders) {
+            if (!c.aabb.overlaps(obstacle_aabbs[o])) continue;
+            if (collide(c.geom, c.body_id, &r, &c, obstacles[o], nullptr, nullptr, nullptr, PairKind::RobotObstacle,
+                        record) > 0 &&
+                record)
+              robot_event(r, c, ContactEvent::Other::Obstacle);
+          }
+        }
+      }
+      // Ball (skipped only when both sleep).
+      if ((r.awake || ball_awake) && r.aabb.overlaps(ball_box)) {
+        for (Collider& c : r.colliders) {
+          if (!c.aabb.overlaps(ball_box)) continue;
+          if (collide(c.geom, c.body_id, &r, &c, ball_geom, ball_body, nullptr, nullptr, PairKind::RobotBall,
+                      record) > 0 &&
+              record)
+            robot_event(r, c, ContactEvent::Other::Ball);
+        }
+      }
+      // Other robots (each pair once).
+      for (std::size_t k = i + 1; k < robots.size(); ++k) {
+        Robot& q = *robots[k];
+        if (q.colliders.empty() || !(r.awake || q.awake) || !r.aabb.overlaps(q.aabb)) continue;
+        for (Collider& c : r.colliders) {
+          if (!c.aabb.overlaps(q.aabb)) continue;
+          for (Collider& d : q.colliders) {
+            if (!c.aabb.overlaps(d.aabb)) continue;
+            if (collide(c.geom, c.body_id, &r, &c, d.geom, d.body_id, &q, &d, PairKind::RobotRobot, record) > 0 &&
+                record) {
+              robot_event(r, c, ContactEvent::Other::Robot, q.id);
+              robot_event(q, d, ContactEvent::Other::Robot, r.id);
+            }
+          }
+        }
+      }
+    }
+  }
+
+  void timed_step(double dt) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (spec.physics.mode == PhysicsMode::Fast)
+      dWorldQuickStep(world, dt);
+    else
+      dWorldStep(world, dt);
+    ode_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  void read_sensors() {
+    for (auto& rp : robots) {
+      Robot& r = *rp;
+      dBodyID torso = r.bodies[0];
+      const Mat3 rot = to_mat(dBodyGetRotation(torso));
+      r.sensors.gyro = rot.transpose() * to_vec(dBodyGetAngularVel(torso));
+      for (std::size_t j = 0; j < r.joints.size(); ++j) r.sensors.joint_angles[j] = dJointGetHingeAngle(r.joints[j]);
+      std::fill(r.force_sum.begin(), r.force_sum.end(), Vec3::Zero());
+      std::fill(r.centre_sum.begin(), r.centre_sum.end(), Vec3::Zero());
+      std::fill(r.force_weight.begin(), r.force_weight.end(), 0.0);
+      std::fill(r.contact_count.begin(), r.contact_count.end(), 0);
+    }
+    // ForceResistancePerceptor: sum of the contact forces on the body, centre weighted by |force|.
+    for (const SensorContact& sc : sensor_contacts) {
+      Robot& r = *sc.robot;
+      const std::size_t s = static_cast<std::size_t>(sc.sensor);
+      const Vec3 f = to_vec(sc.first ? sc.feedback->f1 : sc.feedback->f2);
+      const double w = f.norm();
+      r.force_sum[s] += f;
+      r.centre_sum[s] += w * sc.position;
+      r.force_weight[s] += w;
+      ++r.contact_count[s];
+    }
+    for (auto& rp : robots) {
+      Robot& r = *rp;
+      for (std::size_t s = 0; s < r.sensors.forces.size(); ++s) {
+        ForceReading& fr = r.sensors.forces[s];
+        fr.touching = r.contact_count[s] > 0;
+        if (!fr.touching) {
+          fr.force.setZero();
+          fr.center.setZero();
+          continue;
+        }
+        dBodyID b = r.bodies[r.model.force_sensors[s].body];
+        const Mat3 rot = to_mat(dBodyGetRotation(b));
+        const Vec3 p = to_vec(dBodyGetPosition(b));
+        const Vec3 centre = r.force_weight[s] > 0.0 ? Vec3(r.centre_sum[s] / r.force_weight[s]) : p;
+        fr.force = rot.transpose() * r.force_sum[s];
+        fr.center = rot.transpose() * (centre - p);
+      }
+    }
+  }
+
+  void step() {
+    ensure_ode_for_this_thread();
+    events.clear();
+    sensor_contacts.clear();
+    feedback.clear();
+    sample_accelerometers();
+    const bool fast = spec.physics.mode == PhysicsMode::Fast;
+    const int substeps = fast ? std::max(1, spec.physics.fast_substeps) : 1;
+    const double dt = spec.physics.cycle / substeps;
+    for (int s = 0; s < substeps; ++s) {
+      const bool last = s + 1 == substeps;
+      apply_drag();
+      collide_all(last);
+      timed_step(dt);
+      if (!last) dJointGroupEmpty(contact_group);
+    }
+    read_sensors();
+    dJointGroupEmpty(contact_group);
+    time += spec.physics.cycle;
+  }
+
+  // --- moves ----------------------------------------------------------------------------------------
+
+  // Moves every body rigidly so that the torso ends at (p, rot_new); velocities zeroed.
+  void rigid_move(Robot& r, const Vec3& p, const Mat3& rot_new) {
+    dBodyID torso = r.bodies[0];
+    const Vec3 p0 = to_vec(dBodyGetPosition(torso));
+    const Mat3 delta = rot_new * to_mat(dBodyGetRotation(torso)).transpose();
+    for (dBodyID b : r.bodies) {
+      const Vec3 bp = p + delta * (to_vec(dBodyGetPosition(b)) - p0);
+      const Mat3 br = delta * to_mat(dBodyGetRotation(b));
+      dMatrix3 R;
+      to_ode(br, R);
+      dBodySetPosition(b, bp.x(), bp.y(), bp.z());
+      dBodySetRotation(b, R);
+      dBodySetLinearVel(b, 0, 0, 0);
+      dBodySetAngularVel(b, 0, 0, 0);
+    }
+  }
+
+  void remember_for_accelerometer(Robot& r) {
+    if (r.acc_override) return;  // the sample sees the state before the first move
+    r.acc_override = true;
+    r.acc_override_velocity = to_vec(dBodyGetLinearVel(r.bodies[0]));
+    r.acc_override_rotation = to_mat(dBodyGetRotation(r.bodies[0]));
+  }
+};
+
+World::World(SimSpec spec, std::uint64_t seed) : impl_(std::make_unique<Impl>(std::move(spec), seed)) {}
+World::~World() = default;
+
+const SimSpec& World::spec() const { return impl_->spec; }
+double World::time() const { return impl_->time; }
+
+RobotId World::add_robot(const robot::RobotModel& model, const Eigen::Vector3d& torso_position, double yaw) {
+  return impl_->add_robot(model, torso_position, yaw);
+}
+
+void World::remove_robot(RobotId id) {
+  auto& v = impl_->robots;
+  auto it = std::find_if(v.begin(), v.end(), [id](const auto& r) { return r->id == id; });
+  if (it == v.end()) throw std::out_of_range("sim::World::remove_robot: no robot with id " + std::to_string(id));
+  dJointGroupEmpty(impl_->contact_group);  // contact joints of the last step may still point at its bodies
+  Impl::destroy_robot_bodies(**it);
+  v.erase(it);
+}
+
+bool World::has_robot(RobotId id) const {
+  for (const auto& r : impl_->robots)
+    if (r->id == id) return true;
+  return false;
+}
+
+std::vector<RobotId> World::robots() const {
+  std::vector<RobotId> ids;
+  ids.reserve(impl_->robots.size());
+  for (const auto& r : impl_->robots) ids.push_back(r->id);
+  return ids;
+}
+
+const robot::RobotModel& World::model(RobotId id) const { return impl_->robot(id).model; }
+
+bool World::set_joint_velocity(RobotId id, std::size_t joint, double rad_per_s) {
+  Impl::Robot& r = impl_->robot(id);
+  const robot::JointSpec& js = r.model.joints.at(joint);
+  dJointID j = r.joints[joint];
+  const double angle = dJointGetHingeAngle(j);
+  // rcssserver3d quirk 2: a command arriving while the joint is at or beyond a stop is dropped.
+  if (!(angle > js.min_angle && angle < js.max_angle)) return false;
+  const double v = std::clamp(rad_per_s, -js.max_speed, js.max_speed);
+  dJointSetHingeParam(j, dParamVel, v);
+  if (v != 0.0) {
+    dBodyEnable(r.bodies[js.child]);
+    dBodyEnable(r.bodies[js.parent]);
+  }
+  return true;
+}
+
+void World::place_robot(RobotId id, const Eigen::Vector3d& torso_position, double yaw) {
+  place_robot(id, torso_position, yaw, MoveTiming::BeforeAccelSample);
+}
+
+void World::place_robot(RobotId id, const Eigen::Vector3d& torso_position, double yaw, MoveTiming timing) {
+  Impl::Robot& r = impl_->robot(id);
+  if (timing == MoveTiming::AfterAccelSample) impl_->remember_for_accelerometer(r);
+  impl_->rigid_move(r, torso_position, yaw_rotation(yaw));
+  for (dBodyID b : r.bodies) dBodyEnable(b);
+}
+
+void World::translate_robot(RobotId id, const Eigen::Vector3d& torso_position) {
+  Impl::Robot& r = impl_->robot(id);
+  impl_->rigid_move(r, torso_position, to_mat(dBodyGetRotation(r.bodies[0])));  // no dBodyEnable: quirk 13
+}
+
+Eigen::Isometry3d World::body_pose(RobotId id, std::size_t body) const {
+  const Impl::Robot& r = impl_->robot(id);
+  dBodyID b = r.bodies.at(body);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = to_mat(dBodyGetRotation(b));
+  t.translation() = to_vec(dBodyGetPosition(b));
+  return t;
+}
+
+Eigen::Isometry3d World::torso_pose(RobotId id) const { return body_pose(id, 0); }
+
+Eigen::Vector3d World::torso_velocity(RobotId id) const {
+  return to_vec(dBodyGetLinearVel(impl_->robot(id).bodies[0]));
+}
+
+bool World::robot_enabled(RobotId id) const {
+  for (dBodyID b : impl_->robot(id).bodies)
+    if (dBodyIsEnabled(b)) return true;
+  return false;
+}
+
+double World::joint_angle(RobotId id, std::size_t joint) const {
+  return dJointGetHingeAngle(impl_->robot(id).joints.at(joint));
+}
+
+const RobotSensors& World::sensors(RobotId id) const { return impl_->robot(id).sensors; }
+
+void World::set_ball_position(const Eigen::Vector3d& p) {
+  dBodySetPosition(impl_->ball_body, p.x(), p.y(), p.z());
+  dBodyEnable(impl_->ball_body);
+}
+
+void World::set_ball_velocity(const Eigen::Vector3d& v) {
+  dBodySetLinearVel(impl_->ball_body, v.x(), v.y(), v.z());
+  dBodySetAngularVel(impl_->ball_body, 0, 0, 0);
+}
+
+void World::set_ball_angular_velocity(const Eigen::Vector3d& w) {
+  dBodySetAngularVel(impl_->ball_body, w.x(), w.y(), w.z());
+}
+
+Eigen::Vector3d World::ball_position() const { return to_vec(dBodyGetPosition(impl_->ball_body)); }
+Eigen::Vector3d World::ball_velocity() const { return to_vec(dBodyGetLinearVel(impl_->ball_body)); }
+Eigen::Vector3d World::ball_angular_velocity() const { return to_vec(dBodyGetAngularVel(impl_->ball_body)); }
+bool World::ball_enabled() const { return dBodyIsEnabled(impl_->ball_body) != 0; }
+
+Eigen::Isometry3d World::ball_pose() const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = to_mat(dBodyGetRotation(impl_->ball_body));
+  t.translation() = ball_position();
+  return t;
+}
+
+void World::step() { impl_->step(); }
+const std::vector<ContactEvent>& World::contacts() const { return impl_->events; }
+double World::ode_seconds() const { return impl_->ode_seconds; }
+
+}  // namespace kicklab::sim
