@@ -7,9 +7,11 @@
 #include <cmath>
 #include <numbers>
 #include <set>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "robot/kinematics.hpp"
 #include "robot/toml_reader.hpp"
 
 namespace kicklab::robot {
@@ -121,6 +123,11 @@ void read_joints(TomlReader& root, RobotModel& m) {
   }
   if (std::any_of(m.joints.begin(), m.joints.end(), [](const JointSpec& j) { return j.child == 0; })) {
     root.fail("joints", "the torso (bodies[0]) cannot be a joint's child");
+  }
+  try {
+    kinematic_order(m);  // every body reachable from the torso: no loops, no detached parts
+  } catch (const std::invalid_argument&) {
+    root.fail("joints", "the joints do not connect every body to the torso (a loop?)");
   }
 }
 
