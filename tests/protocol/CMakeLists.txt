@@ -1,1 +1,1 @@
-kicklab_test(protocol DEPS kicklab_protocol)
+kicklab_test(protocol DEPS kicklab_protocol nlohmann_json::nlohmann_json)
