@@ -8,6 +8,8 @@
 namespace kicklab::robot {
 
 toml::table parse_toml_file(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) throw TomlError(fmt::format("{}: cannot open file", file.string()));
   try {
     return toml::parse_file(file.string());
   } catch (const toml::parse_error& e) {
