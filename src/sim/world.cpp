@@ -174,6 +174,11 @@ struct World::Impl {
     surfaces[static_cast<int>(PairKind::RobotRobot)] = mix_surfaces(spec.robot_surface, spec.robot_surface);
     surfaces[static_cast<int>(PairKind::BallGround)] = mix_surfaces(spec.ball.surface, spec.field.ground);
     surfaces[static_cast<int>(PairKind::BallObstacle)] = mix_surfaces(spec.ball.surface, spec.field.obstacles);
+    // QuickStep bounds friction by mu * (normal impulse of the current iteration); with mu = infinity and a
+    // zero impulse that is inf * 0 = NaN and the world blows up. A finite mu far beyond any real force ratio
+    // behaves the same.
+    if (ph.mode == PhysicsMode::Fast)
+      for (dSurfaceParameters& sp : surfaces) sp.mu = 1e9;
 
     ground = dCreatePlane(nullptr, 0, 0, 1, 0);
     for (const ObstacleBox& b : field_obstacle_boxes(spec.field)) {
@@ -582,10 +587,11 @@ bool World::set_joint_velocity(RobotId id, std::size_t joint, double rad_per_s) 
   if (!(angle > js.min_angle && angle < js.max_angle)) return false;
   const double v = std::clamp(rad_per_s, -js.max_speed, js.max_speed);
   dJointSetHingeParam(j, dParamVel, v);
-  if (v != 0.0) {
-    dBodyEnable(r.bodies[js.child]);
-    dBodyEnable(r.bodies[js.parent]);
-  }
+  // Every accepted command wakes the joint's bodies, zero included: in stand.txt the agent sends 0 rad/s to
+  // every joint each cycle and the robot never auto-disables (FRP in every percept for 10 s), while an idle
+  // robot does fall asleep (a trainer pos then leaves it hanging, quirk 13).
+  dBodyEnable(r.bodies[js.child]);
+  dBodyEnable(r.bodies[js.parent]);
   return true;
 }
 

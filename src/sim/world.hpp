@@ -59,7 +59,8 @@ class World {
   const robot::RobotModel& model(RobotId id) const;
 
   // Hinge effector: target velocity in rad/s, clamped to +-max_speed; ignored (returns false) when the joint
-  // angle is not strictly inside its stops, as rcssserver3d does. Persists until changed.
+  // angle is not strictly inside its stops, as rcssserver3d does. Persists until changed. An accepted command
+  // (zero too) wakes the joint's two bodies if ODE had auto-disabled them.
   bool set_joint_velocity(RobotId id, std::size_t joint, double rad_per_s);
 
   // beam / trainer move: the whole robot is moved rigidly, torso upright with absolute yaw (rad about world
