@@ -167,6 +167,18 @@ TEST(Kinematics, SquatHeightMatchesRcssserver3d) {
                                        << squat_deg[2];
 }
 
+// The standing torso heights rcssserver3d measured for every type (../shared/fixtures/rcssserver3d-physics/
+// README.md, "Key numbers") are the sole depth of each type's model minus the same 1.128 mm contact sink.
+TEST(Kinematics, StandingHeightsOfAllTypesMatchRcssserver3d) {
+  const double sink = 0.385 - 0.383872;  // type 0: soles at 0.385, torso measured at 0.383872
+  const double recorded[] = {0.383872, 0.420513, 0.383872, 0.439616, 0.38388};
+  for (int type = 0; type <= 4; ++type) {
+    const RobotModel m = load_nao(type);
+    const double predicted = -lowest_collider_z(m, forward_kinematics(m, zeros(m))) - sink;
+    EXPECT_NEAR(predicted, recorded[type], 2e-5) << "type " << type;
+  }
+}
+
 TEST(Kinematics, WrongNumberOfAnglesIsAnError) {
   const RobotModel m = load_nao(0);
   EXPECT_THROW(forward_kinematics(m, std::vector<double>(3, 0.0)), std::invalid_argument);
