@@ -25,15 +25,17 @@ std::vector<std::size_t> kinematic_order(const RobotModel& model) {
     }
   }
   if (order.size() != model.joints.size()) {
-    throw std::invalid_argument("robot model '" + model.name + "': joints do not form a tree rooted at the torso");
+    throw std::invalid_argument("robot model '" + model.name +
+                                "': joints do not form a tree rooted at the torso");
   }
   return order;
 }
 
 void forward_kinematics(const RobotModel& model, std::span<const double> joint_angles, BodyPoses& poses) {
   if (joint_angles.size() != model.joints.size()) {
-    throw std::invalid_argument("forward_kinematics: " + std::to_string(joint_angles.size()) + " angles for " +
-                                std::to_string(model.joints.size()) + " joints of '" + model.name + "'");
+    throw std::invalid_argument("forward_kinematics: " + std::to_string(joint_angles.size()) +
+                                " angles for " + std::to_string(model.joints.size()) + " joints of '" +
+                                model.name + "'");
   }
   // First poses[b] holds the motion of body b: the map from zero-posture robot coordinates to current ones
   // for points fixed to b. The child of a joint moves as its parent, then turns about the (zero-posture)

@@ -6,12 +6,11 @@
 // Angle convention = ODE's dJointGetHingeAngle with body1 = the child: a positive angle turns the child
 // about the joint axis (right-hand rule) relative to the parent. So hj1 > 0 turns the head to the left,
 // rlj3 > 0 swings the thigh forward and rlj4 < 0 bends the knee (rcssserver3d's ranges).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <span>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "robot/model.hpp"
 

@@ -3,13 +3,13 @@
 // agent work with indices only.
 #include "robot/model.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "robot/kinematics.hpp"
 #include "robot/toml_reader.hpp"
@@ -67,7 +67,8 @@ void read_bodies(TomlReader& root, RobotModel& m, std::vector<std::vector<std::s
   root.tables("bodies", [&](TomlReader& r, std::size_t) {
     BodySpec& b = m.bodies.emplace_back();
     r.require("name", b.name);
-    if (std::count_if(m.bodies.begin(), m.bodies.end(), [&](const BodySpec& o) { return o.name == b.name; }) > 1) {
+    if (std::count_if(m.bodies.begin(), m.bodies.end(), [&](const BodySpec& o) { return o.name == b.name; }) >
+        1) {
       r.fail("name", fmt::format("duplicate body \"{}\"", b.name));
     }
     read_shape(r, b.shape);
@@ -115,7 +116,8 @@ void read_joints(TomlReader& root, RobotModel& m) {
   });
   // Every body but the torso hangs from exactly one joint: the model is a tree rooted at bodies[0].
   for (std::size_t b = 1; b < m.bodies.size(); ++b) {
-    const auto n = std::count_if(m.joints.begin(), m.joints.end(), [&](const JointSpec& j) { return j.child == b; });
+    const auto n =
+        std::count_if(m.joints.begin(), m.joints.end(), [&](const JointSpec& j) { return j.child == b; });
     if (n != 1) {
       root.fail("joints", fmt::format("body \"{}\" must be the child of exactly one joint, is of {}",
                                       m.bodies[b].name, n));
@@ -135,14 +137,16 @@ void read_message_order(TomlReader& root, RobotModel& m) {
   if (!root.has("message_order")) root.fail("message_order", "missing required key");
   std::set<std::string> seen;
   root.strings("message_order", [&](const std::string& entry, std::size_t i) {
-    if (!seen.insert(entry).second) root.fail("message_order", i, fmt::format("\"{}\" is listed twice", entry));
+    if (!seen.insert(entry).second)
+      root.fail("message_order", i, fmt::format("\"{}\" is listed twice", entry));
     PerceptorSlot slot;
     if (entry == "See") {
       slot.kind = PerceptorSlot::Kind::Vision;
     } else if (entry.rfind("HJ ", 0) == 0) {
       slot.kind = PerceptorSlot::Kind::Joint;
       slot.index = m.joint_by_perceptor(entry.substr(3));
-      if (slot.index == RobotModel::npos) root.fail("message_order", i, fmt::format("unknown joint in \"{}\"", entry));
+      if (slot.index == RobotModel::npos)
+        root.fail("message_order", i, fmt::format("unknown joint in \"{}\"", entry));
     } else if (entry.rfind("FRP ", 0) == 0) {
       slot.kind = PerceptorSlot::Kind::Force;
       slot.index = m.force_sensor_by_name(entry.substr(4));
@@ -150,7 +154,8 @@ void read_message_order(TomlReader& root, RobotModel& m) {
         root.fail("message_order", i, fmt::format("unknown force sensor in \"{}\"", entry));
       }
     } else {
-      root.fail("message_order", i, fmt::format("\"{}\" is not \"See\", \"HJ <name>\" or \"FRP <name>\"", entry));
+      root.fail("message_order", i,
+                fmt::format("\"{}\" is not \"See\", \"HJ <name>\" or \"FRP <name>\"", entry));
     }
     m.message_order.push_back(slot);
   });
@@ -174,7 +179,9 @@ std::size_t RobotModel::joint_by_perceptor(std::string_view name) const {
 std::size_t RobotModel::joint_by_effector(std::string_view name) const {
   return index_by(joints, name, &JointSpec::effector);
 }
-std::size_t RobotModel::body_by_name(std::string_view name) const { return index_by(bodies, name, &BodySpec::name); }
+std::size_t RobotModel::body_by_name(std::string_view name) const {
+  return index_by(bodies, name, &BodySpec::name);
+}
 std::size_t RobotModel::force_sensor_by_name(std::string_view name) const {
   return index_by(force_sensors, name, &ForceSensorSpec::name);
 }
@@ -199,8 +206,8 @@ RobotModel load_robot_model(const std::filesystem::path& file) {
       for (const std::string& effector : freeze_names[b]) {
         const std::size_t j = m.joint_by_effector(effector);
         if (j == RobotModel::npos) {
-          throw TomlError(fmt::format("{}: key 'bodies[{}].freeze': unknown joint effector \"{}\"", file.string(), b,
-                                      effector));
+          throw TomlError(fmt::format("{}: key 'bodies[{}].freeze': unknown joint effector \"{}\"",
+                                      file.string(), b, effector));
         }
         m.bodies[b].freeze_joints.push_back(j);
       }
@@ -233,13 +240,15 @@ RobotModel load_robot_model(const std::filesystem::path& file) {
       if (pairs == nullptr) root.fail("no_self_collision", "must be an array of [body, body] pairs");
       for (std::size_t i = 0; i < pairs->size(); ++i) {
         const toml::array* pair = (*pairs)[i].as_array();
-        if (pair == nullptr || pair->size() != 2) root.fail("no_self_collision", i, "must be a [body, body] pair");
+        if (pair == nullptr || pair->size() != 2)
+          root.fail("no_self_collision", i, "must be a [body, body] pair");
         std::array<std::size_t, 2> ids{};
         for (std::size_t k = 0; k < 2; ++k) {
           const auto name = (*pair)[k].value_exact<std::string>();
           if (!name) root.fail("no_self_collision", i, "body names must be strings");
           ids[k] = m.body_by_name(*name);
-          if (ids[k] == RobotModel::npos) root.fail("no_self_collision", i, fmt::format("unknown body \"{}\"", *name));
+          if (ids[k] == RobotModel::npos)
+            root.fail("no_self_collision", i, fmt::format("unknown body \"{}\"", *name));
         }
         m.no_self_collision.push_back(ids);
       }
@@ -259,7 +268,8 @@ RobotModel load_nao(int type, const std::filesystem::path& data_dir) {
   const std::filesystem::path file = dir / "robots" / fmt::format("nao_type{}.toml", type);
   RobotModel m = load_robot_model(file);
   if (m.type != type) {
-    throw ModelError(fmt::format("{}: key 'type': is {}, but the file is loaded as type {}", file.string(), m.type, type));
+    throw ModelError(
+        fmt::format("{}: key 'type': is {}, but the file is loaded as type {}", file.string(), m.type, type));
   }
   return m;
 }

@@ -5,6 +5,7 @@
 //
 // Frames: the robot frame is rcssserver3d's: x = right, y = forward, z = up, with the robot upright and
 // every joint at 0. Positions are relative to the torso centre.
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <filesystem>
@@ -12,8 +13,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace kicklab::robot {
 
@@ -40,16 +39,16 @@ struct BodySpec {
 };
 
 struct JointSpec {
-  std::string perceptor;  // "hj1", "rlj3", ... (the HJ perceptor name)
-  std::string effector;   // "he1", "rle3", ... (the hinge effector name)
-  std::size_t parent = 0;  // body index
-  std::size_t child = 0;   // body index (ODE body1, as in the RSG files)
+  std::string perceptor;                             // "hj1", "rlj3", ... (the HJ perceptor name)
+  std::string effector;                              // "he1", "rle3", ... (the hinge effector name)
+  std::size_t parent = 0;                            // body index
+  std::size_t child = 0;                             // body index (ODE body1, as in the RSG files)
   Eigen::Vector3d anchor = Eigen::Vector3d::Zero();  // relative to the torso centre
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();   // unit vector in the robot frame
-  double min_angle = 0.0;  // rad
-  double max_angle = 0.0;  // rad
-  double max_speed = 0.0;  // rad/s: effector values are clamped to +-max_speed
-  double max_force = 0.0;  // N m: ODE dParamFMax
+  double min_angle = 0.0;                            // rad
+  double max_angle = 0.0;                            // rad
+  double max_speed = 0.0;                            // rad/s: effector values are clamped to +-max_speed
+  double max_force = 0.0;                            // N m: ODE dParamFMax
 };
 
 // Parameters every hinge shares (hingejoint.rsg).
@@ -81,14 +80,14 @@ struct VisiblePart {
 };
 
 struct RobotModel {
-  int type = 0;      // heterogeneous type 0..4
-  std::string name;  // e.g. "nao_type0"
-  std::vector<BodySpec> bodies;    // bodies[0] is the torso
-  std::vector<JointSpec> joints;   // in rcssserver3d's perceptor order
+  int type = 0;                   // heterogeneous type 0..4
+  std::string name;               // e.g. "nao_type0"
+  std::vector<BodySpec> bodies;   // bodies[0] is the torso
+  std::vector<JointSpec> joints;  // in rcssserver3d's perceptor order
   std::vector<ForceSensorSpec> force_sensors;
   std::vector<PerceptorSlot> message_order;
   std::vector<VisiblePart> visible_parts;
-  std::size_t camera_body = 0;     // vision is taken at this body's centre (the head)
+  std::size_t camera_body = 0;  // vision is taken at this body's centre (the head)
   HingeParams hinge;
   // Body pairs the referee's geometric self-collision test skips (thigh-torso, shank-thigh, foot-shank,
   // toe-foot). ODE itself never collides two parts of one robot.

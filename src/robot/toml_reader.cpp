@@ -1,15 +1,16 @@
 #include "robot/toml_reader.hpp"
 
+#include <fmt/format.h>
+
 #include <cstdint>
 #include <limits>
-
-#include <fmt/format.h>
 
 namespace kicklab::robot {
 
 toml::table parse_toml_file(const std::filesystem::path& file) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw TomlError(fmt::format("{}: cannot open file", file.string()));
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw TomlError(fmt::format("{}: cannot open file", file.string()));
   try {
     return toml::parse_file(file.string());
   } catch (const toml::parse_error& e) {
@@ -34,7 +35,8 @@ const toml::node* TomlReader::find(std::string_view key) {
   return node;
 }
 
-std::string TomlReader::message(const std::string& path, std::string_view what, const toml::node* node) const {
+std::string TomlReader::message(const std::string& path, std::string_view what,
+                                const toml::node* node) const {
   if (node != nullptr && node->source().begin.line > 0) {
     return fmt::format("{}:{}: key '{}': {}", file_, node->source().begin.line, path, what);
   }

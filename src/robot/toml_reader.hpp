@@ -3,6 +3,9 @@
 // an error, and so is a value of the wrong type. Each error names the file, the key path
 // ("field.flags[2].position") and, where toml++ knows it, the line. Shared by robot/ and sim/ so both
 // report errors the same way.
+#include <toml++/toml.h>
+
+#include <Eigen/Core>
 #include <cstddef>
 #include <filesystem>
 #include <set>
@@ -10,9 +13,6 @@
 #include <string>
 #include <string_view>
 #include <utility>
-
-#include <Eigen/Core>
-#include <toml++/toml.h>
 
 namespace kicklab::robot {
 

@@ -1,12 +1,11 @@
 #pragma once
 // The simulator's settings as data (data/sim/rcssserver3d.toml): everything rcssserver3d fixes in its Ruby
 // and RSG files that kicklab's simulator must reproduce. Values are loaded, never hard-coded in the physics.
+#include <Eigen/Core>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace kicklab::sim {
 
@@ -88,12 +87,12 @@ struct FieldSpec {
   double penalty_width = 3.9;
   double free_kick_distance = 2.0;  // centre circle radius
   double border_size = 0.0;
-  ContactSurface ground;     // the plane z = 0
-  ContactSurface obstacles;  // goal posts, crossbar, back wall, outer walls (the default handler)
-  std::vector<NamedPoint> flags;     // corner flags and goal-post tops, as seen in vision
-  std::vector<LineSegment> lines;    // field lines seen in vision (incl. the centre-circle chords)
-  GoalSpec goal;                     // geometry of each goal (goal-local frame)
-  std::vector<BoxSpec> walls;        // outer walls, world frame, obstacles surface
+  ContactSurface ground;           // the plane z = 0
+  ContactSurface obstacles;        // goal posts, crossbar, back wall, outer walls (the default handler)
+  std::vector<NamedPoint> flags;   // corner flags and goal-post tops, as seen in vision
+  std::vector<LineSegment> lines;  // field lines seen in vision (incl. the centre-circle chords)
+  GoalSpec goal;                   // geometry of each goal (goal-local frame)
+  std::vector<BoxSpec> walls;      // outer walls, world frame, obstacles surface
 };
 
 struct VisionSpec {

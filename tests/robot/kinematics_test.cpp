@@ -1,5 +1,7 @@
 // Forward kinematics against the model's own zero posture, hand-computed postures, and the squat that
 // rcssserver3d recorded (../shared/fixtures/rcssserver3d-physics/joints.txt).
+#include "robot/kinematics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "robot/kinematics.hpp"
 #include "robot/model.hpp"
 #include "shared_dir.hpp"
 
@@ -83,8 +84,10 @@ INSTANTIATE_TEST_SUITE_P(AllTypes, KinematicsType, ::testing::Values(0, 1, 2, 3,
 TEST(Kinematics, Type0SoleIs0385BelowTheTorso) {
   const RobotModel m = load_nao(0);
   EXPECT_NEAR(lowest_collider_z(m, forward_kinematics(m, zeros(m))), -0.385, 1e-12);
-  EXPECT_NEAR(lowest_collider_z(load_nao(1), forward_kinematics(load_nao(1), zeros(load_nao(1)))), -0.42164, 1e-5);
-  EXPECT_NEAR(lowest_collider_z(load_nao(3), forward_kinematics(load_nao(3), zeros(load_nao(3)))), -0.44074, 1e-5);
+  EXPECT_NEAR(lowest_collider_z(load_nao(1), forward_kinematics(load_nao(1), zeros(load_nao(1)))), -0.42164,
+              1e-5);
+  EXPECT_NEAR(lowest_collider_z(load_nao(3), forward_kinematics(load_nao(3), zeros(load_nao(3)))), -0.44074,
+              1e-5);
 }
 
 // Knee at -90 degrees: the shank and foot swing backwards about the knee anchor (0.055, -0.005, -0.235).
@@ -99,13 +102,15 @@ TEST(Kinematics, BendingTheKneeMovesTheFootBack) {
   EXPECT_NEAR(foot.y(), -0.005 - 0.14, 1e-12);
   EXPECT_NEAR(foot.z(), -0.235 - 0.03, 1e-12);
   // The sole now faces backwards: the foot's local -z points along robot -y.
-  EXPECT_TRUE((poses[B(m, "rfoot")].linear() * -Eigen::Vector3d::UnitZ()).isApprox(-Eigen::Vector3d::UnitY(), 1e-12));
+  EXPECT_TRUE(
+      (poses[B(m, "rfoot")].linear() * -Eigen::Vector3d::UnitZ()).isApprox(-Eigen::Vector3d::UnitY(), 1e-12));
   // Nothing above the knee and nothing on the left moves.
   EXPECT_TRUE(poses[B(m, "rthigh")].translation().isApprox(m.bodies[B(m, "rthigh")].position, 1e-12));
   EXPECT_TRUE(poses[B(m, "lfoot")].translation().isApprox(m.bodies[B(m, "lfoot")].position, 1e-12));
 }
 
-// hj1 > 0 turns the head to the left (vision's theta is positive to the left): its forward axis (+y) goes to -x.
+// hj1 > 0 turns the head to the left (vision's theta is positive to the left): its forward axis (+y) goes to
+// -x.
 TEST(Kinematics, PositiveHeadYawLooksLeft) {
   const RobotModel m = load_nao(0);
   std::vector<double> q = zeros(m);
@@ -150,7 +155,8 @@ TEST(Kinematics, SquatHeightMatchesRcssserver3d) {
     if (z < lowest) {
       lowest = z;
       squat_deg.clear();
-      for (const char* j : {"rlj3", "rlj4", "rlj5", "llj3", "llj4", "llj5"}) squat_deg.push_back(std::stod(col(j)));
+      for (const char* j : {"rlj3", "rlj4", "rlj5", "llj3", "llj4", "llj5"})
+        squat_deg.push_back(std::stod(col(j)));
       EXPECT_LT(std::abs(std::stod(col("tilt"))), 0.01);
     }
   }
@@ -163,8 +169,8 @@ TEST(Kinematics, SquatHeightMatchesRcssserver3d) {
   const double sink = 0.385 - standing;
   EXPECT_NEAR(sink, 0.001128, 1e-5);
   const double predicted = -lowest_collider_z(m, forward_kinematics(m, q)) - sink;
-  EXPECT_NEAR(predicted, lowest, 1e-4) << "squat angles (deg) " << squat_deg[0] << " " << squat_deg[1] << " "
-                                       << squat_deg[2];
+  EXPECT_NEAR(predicted, lowest, 1e-4)
+      << "squat angles (deg) " << squat_deg[0] << " " << squat_deg[1] << " " << squat_deg[2];
 }
 
 // The standing torso heights rcssserver3d measured for every type (../shared/fixtures/rcssserver3d-physics/

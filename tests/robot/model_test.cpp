@@ -1,5 +1,7 @@
 // The Nao models of data/robots/ against ../shared/spec/rcssserver3d.md sections 3.1-3.4 and the real
 // message order of ../shared/fixtures/rcssserver3d-physics/types.txt, and the loader's errors.
+#include "robot/model.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "robot/model.hpp"
 #include "shared_dir.hpp"
 
 namespace kicklab::robot {
@@ -82,9 +83,12 @@ struct Derived {
 
 Derived derived(int type) {
   switch (type) {
-    case 1: return {0.055, -0.17332, -0.25332, -0.37164, -0.41164, -0.42164, 0.12664, 0.17664};
-    case 3: return {0.07295, -0.18287, -0.26287, -0.39074, -0.43074, -0.44074, 0.14574, 0.19574};
-    default: return {0.055, -0.155, -0.235, -0.335, -0.375, -0.385, 0.09, 0.14};
+    case 1:
+      return {0.055, -0.17332, -0.25332, -0.37164, -0.41164, -0.42164, 0.12664, 0.17664};
+    case 3:
+      return {0.07295, -0.18287, -0.26287, -0.39074, -0.43074, -0.44074, 0.14574, 0.19574};
+    default:
+      return {0.055, -0.155, -0.235, -0.335, -0.375, -0.385, 0.09, 0.14};
   }
 }
 
@@ -118,8 +122,10 @@ TEST_P(NaoType, AnkleSpeeds) {
   const RobotModel m = load_nao(GetParam());
   const double standard = std::numbers::pi * 351.77 / 180.0;
   const bool fast = GetParam() == 2;
-  for (const char* name : {"rlj5", "llj5"}) EXPECT_NEAR(joint(m, name).max_speed, fast ? 8.80667 : standard, 1e-9);
-  for (const char* name : {"rlj6", "llj6"}) EXPECT_NEAR(joint(m, name).max_speed, fast ? 3.47234 : standard, 1e-9);
+  for (const char* name : {"rlj5", "llj5"})
+    EXPECT_NEAR(joint(m, name).max_speed, fast ? 8.80667 : standard, 1e-9);
+  for (const char* name : {"rlj6", "llj6"})
+    EXPECT_NEAR(joint(m, name).max_speed, fast ? 3.47234 : standard, 1e-9);
   EXPECT_NEAR(joint(m, "hj1").max_speed, 6.1395, 1e-4);
   EXPECT_NEAR(joint(m, "rlj4").max_speed, standard, 1e-9);
 }
@@ -135,7 +141,8 @@ TEST_P(NaoType, MessageOrderMatchesRecording) {
   std::string line;
   std::string percept;
   while (std::getline(in, line)) {
-    if (line.rfind(prefix, 0) == 0 && line.find("(FRP") != std::string::npos && line.find("(See") != std::string::npos) {
+    if (line.rfind(prefix, 0) == 0 && line.find("(FRP") != std::string::npos &&
+        line.find("(See") != std::string::npos) {
       percept = line;
       break;
     }
@@ -143,15 +150,22 @@ TEST_P(NaoType, MessageOrderMatchesRecording) {
   ASSERT_FALSE(percept.empty()) << "no percept with FRP and See for type " << type;
   const std::regex token(R"(\((HJ|FRP) \(n ([a-z0-9]+)\)|\((See) )");
   std::vector<std::string> recorded;
-  for (auto it = std::sregex_iterator(percept.begin(), percept.end(), token); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(percept.begin(), percept.end(), token); it != std::sregex_iterator();
+       ++it) {
     recorded.push_back((*it)[3].matched ? "See" : (*it)[1].str() + " " + (*it)[2].str());
   }
   std::vector<std::string> model;
   for (const PerceptorSlot& s : m.message_order) {
     switch (s.kind) {
-      case PerceptorSlot::Kind::Vision: model.push_back("See"); break;
-      case PerceptorSlot::Kind::Joint: model.push_back("HJ " + m.joints[s.index].perceptor); break;
-      case PerceptorSlot::Kind::Force: model.push_back("FRP " + m.force_sensors[s.index].name); break;
+      case PerceptorSlot::Kind::Vision:
+        model.push_back("See");
+        break;
+      case PerceptorSlot::Kind::Joint:
+        model.push_back("HJ " + m.joints[s.index].perceptor);
+        break;
+      case PerceptorSlot::Kind::Force:
+        model.push_back("FRP " + m.force_sensors[s.index].name);
+        break;
     }
   }
   EXPECT_EQ(model, recorded);
@@ -206,11 +220,11 @@ TEST(NaoModel, JointAxesAndLimits) {
     const char* perceptor;
     double lo, hi;
   };
-  for (const Limits& l : {Limits{"hj1", -120, 120}, Limits{"hj2", -45, 45}, Limits{"raj2", -95, 1},
-                          Limits{"laj2", -1, 95}, Limits{"raj4", -1, 90}, Limits{"laj4", -90, 1},
-                          Limits{"rlj1", -90, 1}, Limits{"llj1", -90, 1}, Limits{"rlj2", -45, 25},
-                          Limits{"llj2", -25, 45}, Limits{"rlj3", -25, 100}, Limits{"llj4", -130, 1},
-                          Limits{"rlj5", -45, 75}, Limits{"rlj6", -25, 45}, Limits{"llj6", -45, 25}}) {
+  for (const Limits& l :
+       {Limits{"hj1", -120, 120}, Limits{"hj2", -45, 45}, Limits{"raj2", -95, 1}, Limits{"laj2", -1, 95},
+        Limits{"raj4", -1, 90}, Limits{"laj4", -90, 1}, Limits{"rlj1", -90, 1}, Limits{"llj1", -90, 1},
+        Limits{"rlj2", -45, 25}, Limits{"llj2", -25, 45}, Limits{"rlj3", -25, 100}, Limits{"llj4", -130, 1},
+        Limits{"rlj5", -45, 75}, Limits{"rlj6", -25, 45}, Limits{"llj6", -45, 25}}) {
     EXPECT_NEAR(joint(m, l.perceptor).min_angle, l.lo * kDeg, 1e-12) << l.perceptor;
     EXPECT_NEAR(joint(m, l.perceptor).max_angle, l.hi * kDeg, 1e-12) << l.perceptor;
   }
@@ -280,7 +294,8 @@ std::string tiny(const std::string& joint_extra = "", const std::string& child =
          "[[bodies]]\nname = \"torso\"\nshape = \"box\"\nsize = [0.1, 0.1, 0.1]\nmass = 1.0\n"
          "position = [0, 0, 0]\ncollider = true\n" +
          body_extra +
-         "[[bodies]]\nname = \"head\"\nshape = \"sphere\"\nradius = 0.05\nmass = 0.3\nposition = [0, 0, 0.1]\n"
+         "[[bodies]]\nname = \"head\"\nshape = \"sphere\"\nradius = 0.05\nmass = 0.3\nposition = [0, 0, "
+         "0.1]\n"
          "collider = true\n"
          "[[joints]]\nperceptor = \"hj1\"\neffector = \"he1\"\nchild = \"" +
          child +

@@ -1,5 +1,7 @@
 // data/sim/rcssserver3d.toml against the numbers of ../shared/spec/rcssserver3d.md (sections 2.4, 3-5),
 // and the loader's errors. Pair mixing is tested with the contact code; here only per-collider values.
+#include "sim/spec.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,8 +9,6 @@
 #include <fstream>
 #include <numbers>
 #include <string>
-
-#include "sim/spec.hpp"
 
 namespace kicklab::sim {
 namespace {
@@ -132,10 +132,10 @@ TEST(SimSpec, FlagsAndGoalPostTops) {
     const char* name;
     double x, y, z;
   };
-  for (const Expected& e : {Expected{"F1L", -15, 10, 0}, Expected{"F2L", -15, -10, 0}, Expected{"F1R", 15, 10, 0},
-                            Expected{"F2R", 15, -10, 0}, Expected{"G1L", -15, 1.05, 0.8},
-                            Expected{"G2L", -15, -1.05, 0.8}, Expected{"G1R", 15, 1.05, 0.8},
-                            Expected{"G2R", 15, -1.05, 0.8}}) {
+  for (const Expected& e :
+       {Expected{"F1L", -15, 10, 0}, Expected{"F2L", -15, -10, 0}, Expected{"F1R", 15, 10, 0},
+        Expected{"F2R", 15, -10, 0}, Expected{"G1L", -15, 1.05, 0.8}, Expected{"G2L", -15, -1.05, 0.8},
+        Expected{"G1R", 15, 1.05, 0.8}, Expected{"G2R", 15, -1.05, 0.8}}) {
     const NamedPoint* p = flag(f, e.name);
     ASSERT_NE(p, nullptr) << e.name;
     EXPECT_DOUBLE_EQ(p->position.x(), e.x) << e.name;
@@ -204,7 +204,8 @@ TEST(SimSpec, GoalGeometry) {
   EXPECT_NEAR(f.goal.detector.size.y(), 2.1 - 2 * 0.042, 1e-12);
   ASSERT_EQ(f.walls.size(), 4u);
   for (const BoxSpec& w : f.walls) {
-    EXPECT_TRUE(std::abs(std::abs(w.position.x()) - 24.99) < 1e-9 || std::abs(std::abs(w.position.y()) - 25.0) < 1e-9)
+    EXPECT_TRUE(std::abs(std::abs(w.position.x()) - 24.99) < 1e-9 ||
+                std::abs(std::abs(w.position.y()) - 25.0) < 1e-9)
         << w.name;
   }
 }
@@ -232,7 +233,8 @@ TEST(SimSpecLoader, UnknownKeyIsNamedWithItsPathAndFile) {
   EXPECT_NE(e.find("physics.cycel"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown_key.toml"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
-  const std::string nested = load_error("unknown_nested.toml", "[ball.surface]\nbounce = 0.8\nbounse_vel = 1\n");
+  const std::string nested =
+      load_error("unknown_nested.toml", "[ball.surface]\nbounce = 0.8\nbounse_vel = 1\n");
   EXPECT_NE(nested.find("ball.surface.bounse_vel"), std::string::npos) << nested;
   const std::string top = load_error("unknown_top.toml", "[physic]\ncycle = 0.02\n");
   EXPECT_NE(top.find("'physic'"), std::string::npos) << top;
@@ -263,14 +265,15 @@ TEST(SimSpecLoader, SyntaxErrorAndMissingFileNameTheFile) {
 }
 
 TEST(SimSpecLoader, MissingKeysKeepTheBase) {
-  const TempToml file("override.toml", "[physics]\nmode = \"fast\"\nfast_substeps = 2\n[ball]\nmass = 0.03\n");
+  const TempToml file("override.toml",
+                      "[physics]\nmode = \"fast\"\nfast_substeps = 2\n[ball]\nmass = 0.03\n");
   const SimSpec base = default_sim_spec();
   const SimSpec s = load_sim_spec(file.path(), base);
   EXPECT_EQ(s.physics.mode, PhysicsMode::Fast);
   EXPECT_EQ(s.physics.fast_substeps, 2);
   EXPECT_DOUBLE_EQ(s.ball.mass, 0.03);
-  EXPECT_DOUBLE_EQ(s.ball.radius, 0.042);              // untouched key
-  EXPECT_DOUBLE_EQ(s.ball.surface.soft_cfm, 0.05);     // untouched table
+  EXPECT_DOUBLE_EQ(s.ball.radius, 0.042);                    // untouched key
+  EXPECT_DOUBLE_EQ(s.ball.surface.soft_cfm, 0.05);           // untouched table
   EXPECT_EQ(s.field.lines.size(), base.field.lines.size());  // untouched array
 }
 
