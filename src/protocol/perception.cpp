@@ -1,8 +1,6 @@
 #include "protocol/perception.hpp"
 
-#include <iterator>
-
-#include <fmt/format.h>
+#include <charconv>
 
 #include "sexp/number.hpp"
 #include "sexp/reader.hpp"
@@ -214,33 +212,76 @@ Perception parse_perception(std::string_view message) {
 }
 
 // --- writing -----------------------------------------------------------------------------------------
-// rcssserver3d prints every float with std::fixed and precision 2 ("-0.00" included); fmt's "{:.2f}" is
-// the same printf-style rounding of the exact binary value, so the two agree digit for digit.
+// rcssserver3d prints every float with std::fixed and precision 2 ("-0.00" included), i.e. printf's "%.2f";
+// sexp::append_fixed2 gives the same digits without a general formatter. Everything is appended to the
+// caller's string: no temporaries on the server's hot path.
 
 namespace {
 
+void num(std::string& out, double v) { sexp::append_fixed2(out, v); }
+
+void integer(std::string& out, int v) {
+  char buf[16];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, static_cast<std::size_t>(r.ptr - buf));
+}
+
 void vec(std::string& out, const Eigen::Vector3d& v) {
-  fmt::format_to(std::back_inserter(out), "{:.2f} {:.2f} {:.2f}", v.x(), v.y(), v.z());
+  num(out, v.x());
+  out += ' ';
+  num(out, v.y());
+  out += ' ';
+  num(out, v.z());
 }
 
 void pol(std::string& out, const Polar& p) {
-  fmt::format_to(std::back_inserter(out), "(pol {:.2f} {:.2f} {:.2f})", p.distance, p.theta_deg, p.phi_deg);
+  out += "(pol ";
+  num(out, p.distance);
+  out += ' ';
+  num(out, p.theta_deg);
+  out += ' ';
+  num(out, p.phi_deg);
+  out += ')';
+}
+
+// " (NAME (pol d t p))"
+void named_pol(std::string& out, std::string_view name, const Polar& p) {
+  out += " (";
+  out += name;
+  out += ' ';
+  pol(out, p);
+  out += ')';
 }
 
 }  // namespace
 
-void PerceptionWriter::time(double now) { fmt::format_to(std::back_inserter(out_), "(time (now {:.2f}))", now); }
+void PerceptionWriter::time(double now) {
+  out_ += "(time (now ";
+  num(out_, now);
+  out_ += "))";
+}
 
 void PerceptionWriter::game_state(const GameStatePercept& gs) {
   out_ += "(GS ";
-  if (gs.unum) fmt::format_to(std::back_inserter(out_), "(unum {}) ", *gs.unum);
+  if (gs.unum) {
+    out_ += "(unum ";
+    integer(out_, *gs.unum);
+    out_ += ") ";
+  }
   if (gs.team) {
     out_ += "(team ";
     out_ += side_name_lower(*gs.team);
     out_ += ") ";
   }
-  fmt::format_to(std::back_inserter(out_), "(sl {}) (sr {}) (t {:.2f}) (pm {}))", gs.score_left, gs.score_right,
-                 gs.game_time, gs.play_mode);
+  out_ += "(sl ";
+  integer(out_, gs.score_left);
+  out_ += ") (sr ";
+  integer(out_, gs.score_right);
+  out_ += ") (t ";
+  num(out_, gs.game_time);
+  out_ += ") (pm ";
+  out_ += gs.play_mode;
+  out_ += "))";
 }
 
 void PerceptionWriter::hear(const HearPercept& h) {
@@ -249,31 +290,46 @@ void PerceptionWriter::hear(const HearPercept& h) {
     out_ += h.team;
     out_ += ' ';
   }
+  num(out_, h.time);
   if (h.self) {
-    fmt::format_to(std::back_inserter(out_), "{:.2f} self {})", h.time, h.message);
+    out_ += " self ";
   } else {
-    fmt::format_to(std::back_inserter(out_), "{:.2f} {:.2f} {})", h.time, h.direction_deg, h.message);
+    out_ += ' ';
+    num(out_, h.direction_deg);
+    out_ += ' ';
   }
+  out_ += h.message;
+  out_ += ')';
 }
 
 void PerceptionWriter::gyro(std::string_view name, const Eigen::Vector3d& deg_per_s) {
-  fmt::format_to(std::back_inserter(out_), "(GYR (n {}) (rt ", name);
+  out_ += "(GYR (n ";
+  out_ += name;
+  out_ += ") (rt ";
   vec(out_, deg_per_s);
   out_ += "))";
 }
 
 void PerceptionWriter::accel(std::string_view name, const Eigen::Vector3d& m_per_s2) {
-  fmt::format_to(std::back_inserter(out_), "(ACC (n {}) (a ", name);
+  out_ += "(ACC (n ";
+  out_ += name;
+  out_ += ") (a ";
   vec(out_, m_per_s2);
   out_ += "))";
 }
 
 void PerceptionWriter::joint(std::string_view name, double angle_deg) {
-  fmt::format_to(std::back_inserter(out_), "(HJ (n {}) (ax {:.2f}))", name, angle_deg);
+  out_ += "(HJ (n ";
+  out_ += name;
+  out_ += ") (ax ";
+  num(out_, angle_deg);
+  out_ += "))";
 }
 
 void PerceptionWriter::force(std::string_view name, const Eigen::Vector3d& center, const Eigen::Vector3d& force) {
-  fmt::format_to(std::back_inserter(out_), "(FRP (n {}) (c ", name);
+  out_ += "(FRP (n ";
+  out_ += name;
+  out_ += ") (c ";
   vec(out_, center);
   out_ += ") (f ";
   vec(out_, force);
@@ -283,22 +339,14 @@ void PerceptionWriter::force(std::string_view name, const Eigen::Vector3d& cente
 void PerceptionWriter::see(const See& see) {
   // rcssserver3d's order: static objects and the ball, then players, then lines.
   out_ += "(See";
-  for (const SeenObject& o : see.objects) {
-    out_ += " (";
-    out_ += o.name;
-    out_ += ' ';
-    pol(out_, o.pol);
-    out_ += ')';
-  }
+  for (const SeenObject& o : see.objects) named_pol(out_, o.name, o.pol);
   for (const SeenPlayer& pl : see.players) {
-    fmt::format_to(std::back_inserter(out_), " (P (team {}) (id {})", pl.team, pl.id);
-    for (const SeenPart& part : pl.parts) {
-      out_ += " (";
-      out_ += part.name;
-      out_ += ' ';
-      pol(out_, part.pol);
-      out_ += ')';
-    }
+    out_ += " (P (team ";
+    out_ += pl.team;
+    out_ += ") (id ";
+    integer(out_, pl.id);
+    out_ += ')';
+    for (const SeenPart& part : pl.parts) named_pol(out_, part.name, part.pol);
     out_ += ')';
   }
   for (const SeenLine& l : see.lines) {

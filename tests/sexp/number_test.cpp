@@ -1,6 +1,10 @@
 #include "sexp/number.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -33,4 +37,43 @@ TEST(SexpNumber, IntegersAreWholeDecimalNumbersThatFit) {
   for (const char* bad : {"1.0", "2147483648", "1e3", "", "x1", "1x", "--1"}) {
     EXPECT_FALSE(ks::to_int(bad).has_value()) << bad;
   }
+}
+
+namespace {
+std::string printf2(double v) {
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+std::string fixed2(double v) {
+  std::string s;
+  ks::append_fixed2(s, v);
+  return s;
+}
+}  // namespace
+
+TEST(SexpNumber, Fixed2MatchesPrintfOnEdgeCases) {
+  const double cases[] = {0.0,    -0.0,   0.001,  -0.001, 0.005,   -0.005, 0.125,   0.375,  -0.625,
+                          1.005,  0.045,  2.675,  99.995, 999.995, 0.0049999999999999, 0.015, 1e12 + 0.125,
+                          9.99e12, 1e13,  -1e13,  1e300,  5e-324,  0.245, 29.42,    103.49, -60.08,
+                          std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                          std::nan("")};
+  for (const double v : cases) EXPECT_EQ(fixed2(v), printf2(v)) << v;
+  EXPECT_EQ(fixed2(-0.001), "-0.00");
+  EXPECT_EQ(fixed2(0.125), "0.12");  // an exact tie rounds to even, as glibc does
+}
+
+TEST(SexpNumber, Fixed2MatchesPrintfOnMillionsOfValues) {
+  std::mt19937_64 rng(20260214);
+  std::uniform_real_distribution<double> wide(-2000.0, 2000.0);
+  std::uniform_int_distribution<int> exponent(-12, 12);
+  int mismatches = 0;
+  for (int i = 0; i < 1'000'000; ++i) {
+    double v = wide(rng);
+    if (i % 4 == 1) v = std::round(v * 1000.0) / 1000.0;  // values near a rounding boundary
+    if (i % 4 == 2) v = std::round(v * 8.0) / 8.0;        // exact ties
+    if (i % 4 == 3) v = std::ldexp(v, exponent(rng));
+    if (fixed2(v) != printf2(v) && mismatches++ < 5) ADD_FAILURE() << v << ": " << fixed2(v) << " vs " << printf2(v);
+  }
+  EXPECT_EQ(mismatches, 0);
 }
