@@ -49,6 +49,12 @@ struct ActionFault {
 
 // Decodes one message. Faults (malformed S-expression, unknown effector, wrong arity or type, a say message
 // with forbidden characters or over 20 characters) go to `faults`; the rest is returned.
+// - Effector names: scene, init, beam, say, syn, pass, or a Nao hinge pattern he1, he2, [rl]ae1-4,
+//   [rl]le1-7 (whether the robot has that joint is for the caller to check against its model).
+// - After a malformed expression the decoder resumes behind its matching ')', so "(he1 1)(he2 \x01)(syn)"
+//   still yields he1 and syn; an unterminated list ends the message. At most 32 faults (+1 saying so) are
+//   recorded per message, so hostile input costs bounded memory. Numbers must be finite (no nan/inf).
+// - scene, init and beam given twice: the last one wins; hinges are all kept in order.
 Action decode_action(std::string_view message, std::vector<ActionFault>& faults);
 
 // Writes an action as an agent sends it, e.g. "(he1 1.00)(syn)". Hinge values keep enough digits to

@@ -99,10 +99,16 @@ struct Perception {
   const ForcePercept* force(std::string_view name) const;
 };
 
-// Parses one message (without its length prefix). Throws ParseError naming the offset and the fault.
+// Parses one message (without its length prefix). Throws ParseError naming the offset and the fault: a
+// malformed S-expression, a known item with a missing or non-numeric field ("nan"/"inf" are not numbers, see
+// sexp/number.hpp), an unknown GS key. Unknown top-level items are kept by name (`unknown`), not fatal.
+// hear is read with or without the team label: (hear [team] time self|direction message).
 Perception parse_perception(std::string_view message);
 
-// Writes a message item by item; numbers with 2 decimals as rcssserver3d prints them.
+// Writes a message item by item, appending to the caller's string; numbers with 2 decimals exactly as
+// rcssserver3d prints them (printf "%.2f": half to even on the binary value, "-0.00" kept), integers as
+// integers, and the same separators as rcssserver3d (a space between the sub-items of an item, none between
+// top-level items). See writes its objects, then players, then lines, as rcssserver3d does.
 class PerceptionWriter {
  public:
   explicit PerceptionWriter(std::string& out) : out_(out) {}
@@ -119,7 +125,9 @@ class PerceptionWriter {
   std::string& out_;
 };
 
-// Convenience: the whole Perception back to text, in its `order` (used by tests and tools).
+// Convenience: the whole Perception back to text, in its `order` (used by tests and tools). For every one of
+// the 2,030 recorded perceptions (agent_msgs.txt, rules_agent_*.txt) write_perception(parse_perception(line))
+// is the line itself, byte for byte. Unknown items are not written (only their names were kept).
 std::string write_perception(const Perception& p);
 
 }  // namespace kicklab::protocol

@@ -198,34 +198,52 @@ class Decoder {
 
 using Out = std::back_insert_iterator<std::string>;
 
-void write_player(Out it, const std::optional<int>& unum, const std::optional<Side>& team) {
-  if (unum) fmt::format_to(it, "(unum {})", *unum);
-  if (team) fmt::format_to(it, "(team {})", side_name(*team));
-}
-
-void write_vec(Out it, std::string_view key, const Eigen::Vector3d& v) {
-  fmt::format_to(it, "({} {} {} {})", key, v.x(), v.y(), v.z());
-}
-
+// Writes "(name (a ..)(b ..))" as rcssserver3d's own examples do: one space after the name, none between
+// the sub-lists, and "(name)" when there are none.
 struct Writer {
   std::string& out;
   Out it;
+  bool need_space = false;
+
+  void open(std::string_view name) {
+    out += '(';
+    out += name;
+    need_space = true;
+  }
+  Out sub() {
+    if (need_space) out += ' ';
+    need_space = false;
+    return it;
+  }
+  void vec(std::string_view key, const Eigen::Vector3d& v) {
+    fmt::format_to(sub(), "({} {} {} {})", key, v.x(), v.y(), v.z());
+  }
+  void player(const std::optional<int>& unum, const std::optional<Side>& team) {
+    if (unum) fmt::format_to(sub(), "(unum {})", *unum);
+    if (team) fmt::format_to(sub(), "(team {})", side_name(*team));
+  }
+  void player(std::string_view name, const std::optional<int>& unum, const std::optional<Side>& team) {
+    open(name);
+    player(unum, team);
+    out += ')';
+  }
+
   void operator()(const TrainerAgent& a) {
-    out += "(agent";
-    write_player(it, a.unum, a.team);
-    if (a.pos) write_vec(it, "pos", *a.pos);
+    open("agent");
+    player(a.unum, a.team);
+    if (a.pos) vec("pos", *a.pos);
     if (a.move_pos) {
-      fmt::format_to(it, "(move {} {} {} {})", a.move_pos->x(), a.move_pos->y(), a.move_pos->z(),
+      fmt::format_to(sub(), "(move {} {} {} {})", a.move_pos->x(), a.move_pos->y(), a.move_pos->z(),
                      a.move_rot_deg.value_or(0.0));
     }
-    if (a.battery) fmt::format_to(it, "(battery {})", *a.battery);
-    if (a.temperature) fmt::format_to(it, "(temperature {})", *a.temperature);
+    if (a.battery) fmt::format_to(sub(), "(battery {})", *a.battery);
+    if (a.temperature) fmt::format_to(sub(), "(temperature {})", *a.temperature);
     out += ')';
   }
   void operator()(const TrainerBall& b) {
-    out += "(ball";
-    if (b.pos) write_vec(it, "pos", *b.pos);
-    if (b.vel) write_vec(it, "vel", *b.vel);
+    open("ball");
+    if (b.pos) vec("pos", *b.pos);
+    if (b.vel) vec("vel", *b.vel);
     out += ')';
   }
   void operator()(const TrainerPlayMode& m) { fmt::format_to(it, "(playMode {})", m.name); }
@@ -233,9 +251,9 @@ struct Writer {
   void operator()(const TrainerDropBall&) { out += "(dropBall)"; }
   void operator()(const TrainerTime& t) { fmt::format_to(it, "(time {})", t.time); }
   void operator()(const TrainerScore& s) {
-    out += "(score";
-    if (s.left) fmt::format_to(it, "(left {})", *s.left);
-    if (s.right) fmt::format_to(it, "(right {})", *s.right);
+    open("score");
+    if (s.left) fmt::format_to(sub(), "(left {})", *s.left);
+    if (s.right) fmt::format_to(sub(), "(right {})", *s.right);
     out += ')';
   }
   void operator()(const TrainerSelect& s) { player("select", s.unum, s.team); }
@@ -244,13 +262,6 @@ struct Writer {
   void operator()(const TrainerReqFullState&) { out += "(reqfullstate)"; }
   void operator()(const TrainerKillSim&) { out += "(killsim)"; }
   void operator()(const TrainerGetAck&) { out += "(getAck)"; }
-
-  void player(std::string_view name, const std::optional<int>& unum, const std::optional<Side>& team) {
-    out += '(';
-    out += name;
-    write_player(it, unum, team);
-    out += ')';
-  }
 };
 
 }  // namespace
@@ -267,7 +278,7 @@ std::vector<TrainerCommand> decode_trainer(std::string_view message, std::vector
 
 std::string write_trainer(const TrainerCommand& command) {
   std::string out;
-  std::visit(Writer{out, std::back_inserter(out)}, command);
+  std::visit(Writer{out, std::back_inserter(out), false}, command);
   return out;
 }
 

@@ -47,7 +47,9 @@ using TrainerCommand =
 // appended to `faults` (reusing ActionFault: byte offset and what) and the good commands are returned.
 std::vector<TrainerCommand> decode_trainer(std::string_view message, std::vector<ActionFault>& faults);
 
-// Writes a command in rcssserver3d's syntax (for test clients and tools).
+// Writes a command in rcssserver3d's syntax (for test clients and tools), e.g.
+// "(agent (unum 1)(team Left)(pos -5 1 0.4))". Numbers use the shortest text that reads back to the same
+// double, so decode_trainer(write_trainer(c)) gives c again exactly.
 std::string write_trainer(const TrainerCommand& command);
 
 }  // namespace kicklab::protocol

@@ -117,7 +117,10 @@ TEST(Trainer, WriteThenDecodeRoundTripsEveryKind) {
   EXPECT_EQ(*a.move_rot_deg, 1.0 / 3.0);  // exact
   EXPECT_EQ(a.move_pos->y(), -1.25);
   EXPECT_EQ(kp::write_trainer(cmds[2]), "(playMode corner_kick_left)");
-  EXPECT_EQ(kp::write_trainer(cmds[7]), "(select(unum 1)(team Left))");
+  EXPECT_EQ(kp::write_trainer(cmds[7]), "(select (unum 1)(team Left))");
+  EXPECT_EQ(kp::write_trainer(cmds[8]), "(kill)");
+  EXPECT_EQ(kp::write_trainer(cmds[1]), "(ball (pos 14 0.3 0.042)(vel 4 0 -0.5))");
+  EXPECT_EQ(kp::write_trainer(cmds[6]), "(score (left 2))");
 }
 
 // Every command the recordings sent to rcssserver3d decodes, and its written form decodes to the same.
