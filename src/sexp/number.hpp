@@ -1,11 +1,14 @@
 #pragma once
-// Number atoms. rcssserver3d reads effector and trainer numbers with strtod/strtol-like parsing; we use
-// std::from_chars (locale-free, no allocation) on the whole atom, with two deliberate choices:
-// - a leading '+' is accepted (strtod accepts it, so an rcssserver3d client may send it);
-// - "nan", "inf", "infinity" (any case) and values that overflow a double are rejected. rcssserver3d
-//   would pass them to ODE as a motor velocity or a beam position, which poisons the whole world's
-//   state; rejecting them turns a silent corruption into a reported fault.
-// Hexadecimal floats and leading or trailing junk ("1.0x", " 1") are rejected too.
+// Number atoms. rcssserver3d 0.7.3 converts effector and trainer arguments with atof
+// (zeitgeist ParameterList::ConvertStringValue): it accepts "nan" and "inf", and turns junk into 0 ("fast"
+// -> 0, "1.0x" -> 1.0) without complaint. kicklab is deliberately stricter, on the whole atom, with
+// std::from_chars (locale-free, no allocation):
+// - a leading '+' is accepted (atof accepts it, so an rcssserver3d client may send it);
+// - "nan", "inf", "infinity" (any case) and values that overflow a double are rejected: as a motor
+//   velocity or a beam position they would poison the whole ODE world, and a reported fault beats a
+//   silently corrupted game;
+// - junk ("fast", "1.0x", " 1", hexadecimal floats) is rejected, so a client's bug is reported as a fault
+//   instead of becoming a 0 command.
 #include <optional>
 #include <string>
 #include <string_view>
