@@ -198,11 +198,23 @@ MonitorScene::MonitorScene(MonitorSceneData data) : data_(std::move(data)) {
   rebuild();
 }
 
+void MonitorScene::add_agent(RobotId id) {
+  if (has_robot(id)) throw std::invalid_argument(fmt::format("monitor scene: agent {} added twice", id));
+  Robot r;
+  r.id = id;
+  robots_.push_back(std::move(r));
+  full_pending_ = true;
+  rebuild();
+}
+
 void MonitorScene::add_robot(RobotId id, const robot::RobotModel& model) {
-  if (has_robot(id)) throw std::invalid_argument(fmt::format("monitor scene: robot {} added twice", id));
+  auto it = std::find_if(robots_.begin(), robots_.end(), [&](const Robot& r) { return r.id == id; });
+  if (it != robots_.end() && it->has_body)
+    throw std::invalid_argument(fmt::format("monitor scene: robot {} added twice", id));
   Robot r;
   r.id = id;
   r.type = model.type;
+  r.has_body = true;
   const std::string type = std::to_string(model.type);
   for (const MonitorBodyVisuals& entry : data_.robot) {
     if (!entry.types.empty() && std::find(entry.types.begin(), entry.types.end(), model.type) == entry.types.end())
@@ -219,9 +231,27 @@ void MonitorScene::add_robot(RobotId id, const robot::RobotModel& model) {
     r.bodies.push_back(body);
     r.visuals.push_back(std::move(v));
   }
-  robots_.push_back(std::move(r));
+  if (it != robots_.end()) {
+    r.side = it->side;
+    r.unum = it->unum;
+    *it = std::move(r);
+  } else {
+    robots_.push_back(std::move(r));
+  }
   full_pending_ = true;
   rebuild();
+}
+
+void MonitorScene::select_robot(std::optional<RobotId> id) {
+  bool changed = false;
+  for (Robot& r : robots_) {
+    const bool sel = id && *id == r.id;
+    if (sel == r.selected) continue;
+    r.selected = sel;
+    r.selection_changed = true;
+    changed = true;
+  }
+  if (changed) rebuild();
 }
 
 void MonitorScene::set_robot_team(RobotId id, protocol::Side side, int unum) {
@@ -267,6 +297,11 @@ MonitorSceneNode MonitorScene::robot_node(const Robot& r) const {
         if (m == "matTeam") m = team;
       }
       mesh.mesh.visibility_changed = r.announce;
+      // rcssserver3d's selection marker: hidden unless the trainer selected this player.
+      if (mesh.mesh.materials.size() == 1 && mesh.mesh.materials[0] == "matSelect") {
+        mesh.mesh.visible = r.selected;
+        mesh.mesh.visibility_changed = r.announce || r.selection_changed;
+      }
       if (vis.transform) {
         MonitorSceneNode& t = b.children.emplace_back();
         t.matrix = *vis.transform;
@@ -303,10 +338,11 @@ std::string MonitorScene::next_message(const Eigen::Isometry3d& ball, const Body
     full_pending_ = false;
   } else {
     out = writer_.update(game_, scene_);
-    // Every mesh announces its visibility in the first update after it appeared, then never again.
-    if (announce_static_ || std::any_of(robots_.begin(), robots_.end(), [](const Robot& r) { return r.announce; })) {
+    // Every mesh announces its visibility in the first update after it appeared (or changed), then not again.
+    if (announce_static_ || std::any_of(robots_.begin(), robots_.end(),
+                                        [](const Robot& r) { return r.announce || r.selection_changed; })) {
       announce_static_ = false;
-      for (Robot& r : robots_) r.announce = false;
+      for (Robot& r : robots_) r.announce = r.selection_changed = false;
       set_visibility_flags(scene_, false);
     }
   }

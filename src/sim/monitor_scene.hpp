@@ -65,11 +65,18 @@ class MonitorScene {
 
   // Robots, in the order they are added (rcssserver3d appends each new agent). Each change makes the next
   // message a full state.
+  // An agent that connected but has no body yet (before its scene effector ran): rcssserver3d shows an
+  // empty top-level TRF for it. Optional: add_robot alone is fine.
+  void add_agent(RobotId id);
+  // The robot's body (fills the agent's TRF when add_agent came first).
   void add_robot(RobotId id, const robot::RobotModel& model);
   // After init: the meshes' matNum/matTeam become matNum<unum> and matLeft/matRight.
   void set_robot_team(RobotId id, protocol::Side side, int unum);
   void remove_robot(RobotId id);
-  bool has_robot(RobotId id) const;
+  bool has_robot(RobotId id) const;  // an agent without body counts
+  // The trainer's selected player: its selection marker (the matSelect cylinder) becomes visible; an
+  // update announces the change once. nullopt clears the selection.
+  void select_robot(std::optional<RobotId> id);
   std::size_t robot_count() const { return robots_.size(); }
 
   // The game predicates (time, half, scores, play mode index, team names, pass-mode waits, new fouls).
@@ -94,6 +101,9 @@ class MonitorScene {
     int type = 0;
     protocol::Side side = protocol::Side::None;
     int unum = 0;
+    bool has_body = false;
+    bool selected = false;
+    bool selection_changed = false;
     std::vector<std::size_t> bodies;  // model body index of each body TRF, in order
     std::vector<MonitorBodyVisuals> visuals;  // the entries of this type, with {type} substituted
     bool announce = true;  // its meshes still owe rcssserver3d's first (setVisible v) in an update
