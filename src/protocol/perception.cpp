@@ -164,12 +164,25 @@ const ForcePercept* Perception::force(std::string_view name) const {
   return nullptr;
 }
 
-Perception parse_perception(std::string_view message) {
-  sexp::Document doc;
+namespace {
+
+void reset(Perception& p) {
+  p.time.reset();
+  p.game_state.reset();
+  p.hear.clear();
+  p.gyro.reset();
+  p.accel.reset();
+  p.joints.clear();
+  p.forces.clear();
+  p.see.reset();
+  p.order.clear();
+  p.unknown.clear();
+}
+
+// Fills `p` (reset first, capacity kept) from `message`, parsed with `doc`.
+void parse_into(std::string_view message, sexp::Document& doc, Perception& p) {
+  reset(p);
   if (const sexp::Error e = doc.parse(message)) throw ParseError(e.offset, std::string(sexp::error_name(e.code)));
-  Perception p;
-  p.joints.reserve(24);
-  p.order.reserve(32);
   for (const Value& item : doc.roots()) {
     if (!item.is_list()) fail(item, "expected a list at the top level");
     const std::string_view head = item.head();
@@ -208,7 +221,27 @@ Perception parse_perception(std::string_view message) {
       p.order.push_back(PerceptKind::Unknown);
     }
   }
+}
+
+}  // namespace
+
+Perception parse_perception(std::string_view message) {
+  sexp::Document doc;
+  Perception p;
+  p.joints.reserve(24);
+  p.order.reserve(32);
+  parse_into(message, doc, p);
   return p;
+}
+
+const Perception& PerceptionParser::parse(std::string_view message) {
+  try {
+    parse_into(message, doc_, perception_);
+  } catch (...) {
+    reset(perception_);  // never leave a half-filled result behind
+    throw;
+  }
+  return perception_;
 }
 
 // --- writing -----------------------------------------------------------------------------------------

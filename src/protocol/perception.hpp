@@ -11,6 +11,7 @@
 
 #include "protocol/parse_error.hpp"
 #include "protocol/side.hpp"
+#include "sexp/reader.hpp"
 
 namespace kicklab::protocol {
 
@@ -104,6 +105,18 @@ struct Perception {
 // sexp/number.hpp), an unknown GS key. Unknown top-level items are kept by name (`unknown`), not fatal.
 // hear is read with or without the team label: (hear [team] time self|direction message).
 Perception parse_perception(std::string_view message);
+
+// The same for a stream of messages (an agent's hot path): the parser keeps its node array and the
+// Perception's vectors from message to message instead of allocating them anew.
+class PerceptionParser {
+ public:
+  // Throws ParseError like parse_perception; the result is valid until the next call (empty after a throw).
+  const Perception& parse(std::string_view message);
+
+ private:
+  sexp::Document doc_;
+  Perception perception_;
+};
 
 // Writes a message item by item, appending to the caller's string; numbers with 2 decimals exactly as
 // rcssserver3d prints them (printf "%.2f": half to even on the binary value, "-0.00" kept), integers as

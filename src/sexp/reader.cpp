@@ -53,6 +53,10 @@ Error Document::parse(std::string_view text, const Options& options) {
     return error_;
   }
 
+  // SimSpark messages hold about one node per 3.5 bytes; reserving that up front avoids regrowing the
+  // array while parsing (a reused Document keeps its capacity anyway).
+  nodes_.reserve(text.size() / 3 + 16);
+
   std::uint32_t last_root = kNone;       // the top-level expression being read or last read
   std::size_t good_size = 0;             // node count after the last complete top-level expression
   std::uint32_t good_last_root = kNone;  // that expression

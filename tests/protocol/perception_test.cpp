@@ -166,3 +166,13 @@ TEST(Perception, EveryFixtureLineRoundTripsByteForByte) {
   EXPECT_GT(with_players, 500u);
   EXPECT_GT(with_force, 500u);
 }
+
+TEST(PerceptionParser, ReusedParserGivesWhatAFreshParseGives) {
+  kp::PerceptionParser parser;
+  const std::string see = "(time (now 3.00))(See (B (pol 1.00 2.00 3.00)) (L (pol 1.00 2.00 3.00) (pol 4.00 5.00 6.00)))";
+  EXPECT_EQ(kp::write_perception(parser.parse(kFirst)), kFirst);
+  EXPECT_EQ(kp::write_perception(parser.parse(see)), see);  // nothing of the first message left over
+  EXPECT_TRUE(parser.parse(see).joints.empty());
+  EXPECT_THROW(parser.parse("(time (now 1.00)"), kp::ParseError);
+  EXPECT_EQ(kp::write_perception(parser.parse(kFirst)), kFirst);
+}
