@@ -14,6 +14,7 @@
 
 #include "protocol/monitor_decoder.hpp"
 #include "shared_dir.hpp"
+#include "sim/world.hpp"
 
 namespace kicklab::sim {
 namespace {
@@ -338,6 +339,31 @@ TEST(MonitorScene, RobotChangesForceFullStates) {
   scene.request_full_state();
   EXPECT_NE(scene.next_message(ball, pose).find("(RSG 0 1)"), std::string::npos);
   EXPECT_THROW(scene.set_robot_team(9, protocol::Side::Left, 1), std::invalid_argument);
+}
+
+// Through a World: the torso and ball the monitor shows are the World's.
+TEST(MonitorScene, WorldAdapterShowsWorldPoses) {
+  World world(default_sim_spec(), 5);
+  const robot::RobotModel nao = robot::load_nao(0);
+  const auto a = world.add_robot(nao, {-3, 1, 0.4}, -1.2);
+  const auto b = world.add_robot(nao, {4, -2, 0.4}, 0.3);
+  world.set_ball_position({1, 2, 0.042});
+  MonitorScene scene(default_monitor_scene_data());
+  scene.add_robot(a, nao);
+  scene.add_robot(b, nao);
+  MonitorDecoder d;
+  ASSERT_EQ(d.apply(scene.next_message(world)), MonitorDecoder::Kind::FullState);
+  auto agents = d.agents();
+  ASSERT_EQ(agents.size(), 2u);
+  EXPECT_LT((agents[0].position() - world.torso_pose(a).translation()).norm(), 1e-5);
+  EXPECT_LT((agents[1].position() - world.torso_pose(b).translation()).norm(), 1e-5);
+  EXPECT_LT((agents[1].torso.block<3, 3>(0, 0) - world.torso_pose(b).rotation()).norm(), 1e-5);
+  EXPECT_LT((*d.ball_position() - Eigen::Vector3d(1, 2, 0.042)).norm(), 1e-6);
+  world.place_robot(b, {5, -2, 0.4}, 0.3);
+  ASSERT_EQ(d.apply(scene.next_message(world)), MonitorDecoder::Kind::Update);
+  agents = d.agents();
+  EXPECT_LT((agents[1].position() - Eigen::Vector3d(5, -2, 0.4)).norm(), 1e-5);
+  EXPECT_LT((agents[0].position() - world.torso_pose(a).translation()).norm(), 1e-5);
 }
 
 TEST(MonitorSceneData, UnknownKeyIsAnErrorNamingFileAndKey) {

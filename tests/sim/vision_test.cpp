@@ -3,6 +3,9 @@
 // session (monitor_msgs.txt) gives exactly.
 #include "sim/vision.hpp"
 
+#include "robot/model.hpp"
+#include "sim/world.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -524,6 +527,51 @@ TEST(VisionData, FieldFlagsAndLinesInRcssserver3dOrder) {
     EXPECT_LT((spec.field.lines[i].a - lines[i].a).norm(), 1e-6) << "line " << i << " begin";
     EXPECT_LT((spec.field.lines[i].b - lines[i].b).norm(), 1e-6) << "line " << i << " end";
   }
+}
+
+// Through a World: the recorded beamed pose (monitor message 14), the model's visible parts and camera
+// body; the result has the recording's structure (objects, own parts, lines) and values within the noise.
+TEST(VisionWorld, AdapterSeesTheRecordedSceneFromAWorld) {
+  KICKLAB_SHARED_FILE_OR_SKIP(agent_file, "fixtures/rcssserver3d/agent_msgs.txt");
+  KICKLAB_SHARED_FILE_OR_SKIP(monitor_file, "fixtures/rcssserver3d/monitor_msgs.txt");
+  const auto agent = read_lines(agent_file);
+  const auto monitor = read_lines(monitor_file);
+  MiniMonitor mon;
+  for (int i = 0; i <= 14; ++i) mon.apply(monitor.at(static_cast<std::size_t>(i)));
+  const Eigen::Isometry3d torso = mon.body("models/naobody0.obj", true);
+  // The torso's forward axis (+y of the robot frame) gives the yaw of add_robot's convention.
+  const Eigen::Vector3d fwd = torso.rotation().col(1);
+  const double yaw = std::atan2(-fwd.x(), fwd.y());
+
+  SimSpec spec = default_sim_spec();
+  World world(spec, 1);
+  const robot::RobotModel nao = robot::load_nao(0);
+  const auto id = world.add_robot(nao, torso.translation(), yaw);
+  world.set_ball_position({0, 0, 0.0417605});
+
+  const VisionPerceptor perceptor(spec.vision);  // exact: compare with the noisy recording
+  std::mt19937_64 rng(3);
+  const protocol::See ours = perceptor.see(camera_pose(world, id), vision_scene(world, {{id, "Test", 1}}), rng);
+  RecordedSee rec;
+  for (const auto& line : agent) {
+    rec = read_see(line);
+    if (std::abs(rec.now - 1.18) < 1e-6) break;
+  }
+  ASSERT_NEAR(rec.now, 1.18, 1e-6);
+  ASSERT_EQ(ours.objects.size(), rec.objects.size());
+  for (std::size_t i = 0; i < ours.objects.size(); ++i) {
+    EXPECT_EQ(ours.objects[i].name, rec.objects[i].first);
+    EXPECT_NEAR(ours.objects[i].pol.distance, rec.objects[i].second.distance, 0.08) << rec.objects[i].first;
+    EXPECT_NEAR(ours.objects[i].pol.theta_deg, rec.objects[i].second.theta_deg, 0.6) << rec.objects[i].first;
+    EXPECT_NEAR(ours.objects[i].pol.phi_deg, rec.objects[i].second.phi_deg, 0.6) << rec.objects[i].first;
+  }
+  ASSERT_EQ(ours.players.size(), 1u);
+  ASSERT_EQ(ours.players[0].parts.size(), rec.self_parts.size());
+  for (std::size_t i = 0; i < rec.self_parts.size(); ++i) {
+    EXPECT_EQ(ours.players[0].parts[i].name, rec.self_parts[i].first);
+    EXPECT_NEAR(ours.players[0].parts[i].pol.distance, rec.self_parts[i].second.distance, 0.01);
+  }
+  EXPECT_EQ(ours.lines.size(), rec.lines.size());
 }
 
 }  // namespace
