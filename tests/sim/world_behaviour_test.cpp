@@ -1,0 +1,143 @@
+// World behaviour beyond the recordings: trainer moves and sleep (quirk 13), beam orientation, contact
+// events for the referee, robot removal, and several Worlds stepping in parallel threads.
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "nao_run.hpp"
+#include "robot/model.hpp"
+#include "sim/world.hpp"
+
+namespace kicklab::sim {
+namespace {
+
+using testing::NaoRun;
+
+double yaw_of(const Eigen::Isometry3d& t) {
+  const Eigen::Vector3d y = t.linear().col(1);  // the robot's forward axis
+  return std::atan2(y.y(), y.x()) - std::numbers::pi / 2;
+}
+
+TEST(WorldBehaviour, IdleRobotFallsAsleepAndTrainerPosLeavesItHanging) {
+  NaoRun run;
+  int k = 0;
+  for (run.world.step(); k < 500 && run.world.robot_enabled(run.id); ++k) run.world.step();
+  std::printf("idle robot asleep after %d cycles\n", k);
+  ASSERT_FALSE(run.world.robot_enabled(run.id)) << "an idle standing robot should auto-disable";
+  run.world.step();
+  EXPECT_FALSE(run.world.sensors(run.id).forces[0].touching) << "no FRP while asleep (quirk 8)";
+  const Eigen::Isometry3d before = run.world.torso_pose(run.id);
+  run.world.translate_robot(run.id, {3.0, 2.0, 0.9});
+  for (int i = 0; i < 20; ++i) run.world.step();
+  const Eigen::Isometry3d after = run.world.torso_pose(run.id);
+  EXPECT_NEAR((after.translation() - Eigen::Vector3d(3.0, 2.0, 0.9)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((after.linear() - before.linear()).norm(), 0.0, 1e-9);
+  EXPECT_FALSE(run.world.robot_enabled(run.id));
+  // A hinge command wakes it and it falls to the ground.
+  EXPECT_TRUE(run.world.set_joint_velocity(run.id, 0, 0.0));
+  for (int i = 0; i < 50; ++i) run.step_zero();
+  EXPECT_LT(run.world.torso_pose(run.id).translation().z(), 0.5);
+}
+
+TEST(WorldBehaviour, PlaceRobotSetsUprightYawAndZeroesVelocities) {
+  NaoRun run;
+  for (int i = 0; i < 10; ++i) run.step_zero();
+  run.world.place_robot(run.id, {1.0, -2.0, 0.4}, 0.7);
+  const Eigen::Isometry3d t = run.world.torso_pose(run.id);
+  EXPECT_NEAR(yaw_of(t), 0.7, 1e-9);
+  EXPECT_NEAR(t.linear().col(2).z(), 1.0, 1e-9);
+  EXPECT_NEAR(run.world.torso_velocity(run.id).norm(), 0.0, 1e-12);
+  // The feet keep their place relative to the torso (rigid move).
+  const Eigen::Vector3d foot = t.inverse() * run.world.body_pose(run.id, run.model.body_by_name("rfoot")).translation();
+  EXPECT_NEAR((foot - run.model.bodies[run.model.body_by_name("rfoot")].position).norm(), 0.0, 1e-4);
+  for (int i = 0; i < 100; ++i) run.step_zero();
+  EXPECT_NEAR(run.torso_z(), 0.3839, 0.001);
+  EXPECT_NEAR(yaw_of(run.world.torso_pose(run.id)), 0.7, 0.01);
+}
+
+TEST(WorldBehaviour, ContactEventsReportBallRobotAndGround) {
+  NaoRun run;
+  const robot::RobotModel& m = run.model;
+  const RobotId other = run.world.add_robot(m, {-5.0, 0.16, 0.4}, -std::numbers::pi / 2);  // shoulder to shoulder
+  for (int i = 0; i < 30; ++i) {
+    for (std::size_t j = 0; j < m.joints.size(); ++j) run.world.set_joint_velocity(other, j, 0.0);
+    run.step_zero();
+  }
+  bool ground = false, robot = false;
+  for (const ContactEvent& e : run.world.contacts()) {
+    ground = ground || (e.other == ContactEvent::Other::Ground && e.robot == run.id &&
+                        m.bodies[e.body].name.find("foot") != std::string::npos);
+    robot = robot || (e.other == ContactEvent::Other::Robot && e.robot == run.id && e.other_robot == other);
+  }
+  EXPECT_TRUE(ground);
+  // Arms 0.196 apart at 0.16 spacing: the upper arms (0.07 wide) overlap.
+  EXPECT_TRUE(robot);
+  // A ball rolled into the robot's feet from the front.
+  run.world.set_ball_position({-4.5, -0.055, 0.042});
+  run.world.set_ball_velocity({-2.0, 0.0, 0.0});
+  bool ball = false;
+  for (int i = 0; i < 40 && !ball; ++i) {
+    run.step_zero();
+    for (const ContactEvent& e : run.world.contacts())
+      ball = ball || (e.other == ContactEvent::Other::Ball && e.robot == run.id);
+  }
+  EXPECT_TRUE(ball);
+  EXPECT_LT(run.world.ball_velocity().x(), 0.5);  // it was stopped or turned back
+}
+
+TEST(WorldBehaviour, RemovedRobotIsGoneAndIdsAreNotReused) {
+  NaoRun run;
+  const RobotId b = run.world.add_robot(run.model, {0, 0, 0.4});
+  run.world.step();
+  run.world.remove_robot(run.id);
+  EXPECT_FALSE(run.world.has_robot(run.id));
+  EXPECT_EQ(run.world.robots(), std::vector<RobotId>{b});
+  const RobotId c = run.world.add_robot(run.model, {2, 0, 0.4});
+  EXPECT_NE(c, run.id);
+  EXPECT_NE(c, b);
+  for (int i = 0; i < 10; ++i) run.world.step();
+  EXPECT_THROW(run.world.sensors(run.id), std::out_of_range);
+}
+
+TEST(WorldBehaviour, WorldsInParallelThreadsGiveTheSameResultAsAlone) {
+  const robot::RobotModel model = robot::load_nao(0);
+  auto simulate = [&model](Eigen::Vector3d* torso, Eigen::Vector3d* ball) {
+    World w(default_sim_spec(), 7);
+    const RobotId id = w.add_robot(model, {-5, 0, 0.4}, 0.3);
+    w.set_ball_position({0, 0, 1});
+    for (int k = 0; k < 150; ++k) {
+      for (std::size_t j = 0; j < model.joints.size(); ++j)
+        w.set_joint_velocity(id, j, k < 50 && (j % 3 == 0) ? 0.5 : 0.0);
+      w.step();
+    }
+    *torso = w.torso_pose(id).translation();
+    *ball = w.ball_position();
+  };
+  Eigen::Vector3d torso0, ball0;
+  simulate(&torso0, &ball0);
+  constexpr int kThreads = 4;
+  std::vector<Eigen::Vector3d> torso(kThreads), ball(kThreads);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t) threads.emplace_back(simulate, &torso[t], &ball[t]);
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < kThreads; ++t) {
+    EXPECT_EQ(torso[t], torso0) << "thread " << t;
+    EXPECT_EQ(ball[t], ball0) << "thread " << t;
+  }
+}
+
+TEST(WorldBehaviour, OdeSecondsCountsTimeInsideTheStep) {
+  NaoRun run;
+  EXPECT_EQ(run.world.ode_seconds(), 0.0);
+  for (int i = 0; i < 20; ++i) run.step_zero();
+  EXPECT_GT(run.world.ode_seconds(), 0.0);
+  EXPECT_LT(run.world.ode_seconds(), 5.0);
+  EXPECT_NEAR(run.world.time(), 20 * 0.02, 1e-12);
+}
+
+}  // namespace
+}  // namespace kicklab::sim
