@@ -1,8 +1,8 @@
 #include "protocol/action.hpp"
 
-#include <iterator>
-
 #include <fmt/format.h>
+
+#include <iterator>
 
 #include "protocol/fault_sink.hpp"
 #include "sexp/number.hpp"
@@ -65,7 +65,8 @@ class Decoder {
       }
       out.beam = BeamAction{vals[0], vals[1], vals[2]};
     } else if (name == "say") {
-      if (e.size() != 2 || !e[1].is_atom()) return fault(e, "say: expected one word (no spaces or parentheses)");
+      if (e.size() != 2 || !e[1].is_atom())
+        return fault(e, "say: expected one word (no spaces or parentheses)");
       const std::string_view msg = e[1].atom();
       if (msg.size() > kMaxSayLength) return fault(e[1], "say: message longer than 20 characters");
       if (!say_allowed(msg)) return fault(e[1], "say: forbidden character");
@@ -74,7 +75,8 @@ class Decoder {
       if (e.size() != 1) return fault(e, "pass takes no arguments");
       out.pass = true;
     } else if (name == "scene") {
-      if (e.size() < 2 || e.size() > 3 || !e[1].is_atom()) return fault(e, "scene: expected (scene <rsg> [type])");
+      if (e.size() < 2 || e.size() > 3 || !e[1].is_atom())
+        return fault(e, "scene: expected (scene <rsg> [type])");
       SceneAction s{std::string(e[1].atom()), std::nullopt};
       if (e.size() == 3) {
         const auto t = e[2].is_atom() ? sexp::to_int(e[2].atom()) : std::nullopt;

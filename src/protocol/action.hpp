@@ -28,7 +28,7 @@ struct BeamAction {
 };
 
 struct HingeAction {
-  std::string effector;  // he1, rle3, ... (not checked against a model here)
+  std::string effector;   // he1, rle3, ... (not checked against a model here)
   double velocity = 0.0;  // rad/s
 };
 

@@ -13,7 +13,8 @@ void append_frame(std::string& out, std::string_view payload) {
 }
 
 std::uint32_t read_length_prefix(const unsigned char* four_bytes) {
-  return (static_cast<std::uint32_t>(four_bytes[0]) << 24) | (static_cast<std::uint32_t>(four_bytes[1]) << 16) |
+  return (static_cast<std::uint32_t>(four_bytes[0]) << 24) |
+         (static_cast<std::uint32_t>(four_bytes[1]) << 16) |
          (static_cast<std::uint32_t>(four_bytes[2]) << 8) | static_cast<std::uint32_t>(four_bytes[3]);
 }
 

@@ -80,8 +80,8 @@ void read_predicates(const Value& list, MonitorPredicates& p, bool full) {
       p.pass_mode_score_wait_right = number(single(item), "pass_mode_score_wait_right");
     } else if (key == "foul") {
       if (item.size() != 5) fail(item, "foul: expected (foul index type team unum)");
-      p.fouls.push_back(MonitorFoul{integer(item[1], "foul"), integer(item[2], "foul"), integer(item[3], "foul"),
-                                    integer(item[4], "foul")});
+      p.fouls.push_back(MonitorFoul{integer(item[1], "foul"), integer(item[2], "foul"),
+                                    integer(item[3], "foul"), integer(item[4], "foul")});
     } else {
       // A soccer parameter (FieldLength 30). Kept in order; a repeated one is updated in place.
       const double v = number(single(item), key);
@@ -171,7 +171,8 @@ struct Change {
   std::optional<bool> visible;
 };
 
-void read_update_tree(const Value& graph, const std::vector<MonitorNode>& nodes, std::vector<Change>& changes) {
+void read_update_tree(const Value& graph, const std::vector<MonitorNode>& nodes,
+                      std::vector<Change>& changes) {
   struct Frame {
     Value next;
     int parent;
@@ -238,12 +239,15 @@ MonitorDecoder::Kind MonitorDecoder::apply(std::string_view message) {
   sexp::Document doc;
   sexp::Options opts;
   opts.max_depth = kMaxDepth;
-  if (const sexp::Error e = doc.parse(message, opts)) throw ParseError(e.offset, std::string(sexp::error_name(e.code)));
-  if (doc.root_count() != 3) throw ParseError(0, "monitor message: expected (predicates)(RSG|RDS 0 1)(scene)");
+  if (const sexp::Error e = doc.parse(message, opts))
+    throw ParseError(e.offset, std::string(sexp::error_name(e.code)));
+  if (doc.root_count() != 3)
+    throw ParseError(0, "monitor message: expected (predicates)(RSG|RDS 0 1)(scene)");
   const Value preds = doc.first_root();
   const Value header = preds.next();
   const Value graph = header.next();
-  if (!preds.is_list() || !header.is_list() || !graph.is_list()) fail(preds, "monitor message: expected three lists");
+  if (!preds.is_list() || !header.is_list() || !graph.is_list())
+    fail(preds, "monitor message: expected three lists");
   const std::string_view kind = header.head();
   if ((kind != "RSG" && kind != "RDS") || header.size() != 3) fail(header, "expected (RSG 0 1) or (RDS 0 1)");
   // Scene graph of a full state or an update: a list of (nd ...), or the empty graph written as "()" which
@@ -275,7 +279,8 @@ MonitorDecoder::Kind MonitorDecoder::apply(std::string_view message) {
 
 Eigen::Matrix4d MonitorDecoder::world(int node) const {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  for (int i = node; i >= 0 && static_cast<std::size_t>(i) < nodes_.size(); i = nodes_[static_cast<std::size_t>(i)].parent)
+  for (int i = node; i >= 0 && static_cast<std::size_t>(i) < nodes_.size();
+       i = nodes_[static_cast<std::size_t>(i)].parent)
     m = nodes_[static_cast<std::size_t>(i)].local() * m;
   return m;
 }

@@ -30,13 +30,15 @@ double number(const Value& v, std::string_view what) {
 int integer(const Value& v, std::string_view what) {
   if (!v.is_atom()) throw ParseError(v.offset(), std::string(what) + ": expected an integer");
   const auto i = sexp::to_int(v.atom());
-  if (!i) throw ParseError(v.offset(), std::string(what) + ": not an integer '" + std::string(v.atom()) + "'");
+  if (!i)
+    throw ParseError(v.offset(), std::string(what) + ": not an integer '" + std::string(v.atom()) + "'");
   return *i;
 }
 
 // (name a b c) with three numbers.
 Eigen::Vector3d vec3(const Value& list, std::string_view what) {
-  if (!list.is_list() || list.size() != 4) fail(list, std::string(what) + ": expected (" + std::string(what) + " x y z)");
+  if (!list.is_list() || list.size() != 4)
+    fail(list, std::string(what) + ": expected (" + std::string(what) + " x y z)");
   return {number(list[1], what), number(list[2], what), number(list[3], what)};
 }
 
@@ -182,7 +184,8 @@ void reset(Perception& p) {
 // Fills `p` (reset first, capacity kept) from `message`, parsed with `doc`.
 void parse_into(std::string_view message, sexp::Document& doc, Perception& p) {
   reset(p);
-  if (const sexp::Error e = doc.parse(message)) throw ParseError(e.offset, std::string(sexp::error_name(e.code)));
+  if (const sexp::Error e = doc.parse(message))
+    throw ParseError(e.offset, std::string(sexp::error_name(e.code)));
   for (const Value& item : doc.roots()) {
     if (!item.is_list()) fail(item, "expected a list at the top level");
     const std::string_view head = item.head();
@@ -359,7 +362,8 @@ void PerceptionWriter::joint(std::string_view name, double angle_deg) {
   out_ += "))";
 }
 
-void PerceptionWriter::force(std::string_view name, const Eigen::Vector3d& center, const Eigen::Vector3d& force) {
+void PerceptionWriter::force(std::string_view name, const Eigen::Vector3d& center,
+                             const Eigen::Vector3d& force) {
   out_ += "(FRP (n ";
   out_ += name;
   out_ += ") (c ";

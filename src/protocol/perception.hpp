@@ -2,12 +2,11 @@
 // Server -> agent messages (rcssserver3d.md 2.3-2.4). The writer streams one message in the order the
 // caller gives (the server follows rcssserver3d's order); the parser reads any message into a Perception and
 // keeps the order of its items, so structure and order can be compared with real recordings.
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "protocol/parse_error.hpp"
 #include "protocol/side.hpp"
@@ -58,9 +57,9 @@ struct GameStatePercept {
 };
 
 struct HearPercept {
-  std::string team;        // with LabelMessages = true
-  double time = 0.0;       // game time
-  bool self = false;       // "self" instead of a direction
+  std::string team;   // with LabelMessages = true
+  double time = 0.0;  // game time
+  bool self = false;  // "self" instead of a direction
   double direction_deg = 0.0;
   std::string message;
 };
@@ -93,8 +92,8 @@ struct Perception {
   std::vector<JointPercept> joints;    // degrees, as sent
   std::vector<ForcePercept> forces;
   std::optional<See> see;
-  std::vector<PerceptKind> order;       // every top-level item in message order
-  std::vector<std::string> unknown;     // names of top-level items not understood (kept, not fatal)
+  std::vector<PerceptKind> order;    // every top-level item in message order
+  std::vector<std::string> unknown;  // names of top-level items not understood (kept, not fatal)
 
   const JointPercept* joint(std::string_view name) const;
   const ForcePercept* force(std::string_view name) const;

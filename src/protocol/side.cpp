@@ -11,18 +11,24 @@ std::optional<Side> parse_side(std::string_view text) {
 
 std::string_view side_name_lower(Side s) {
   switch (s) {
-    case Side::Left: return "left";
-    case Side::Right: return "right";
-    case Side::None: break;
+    case Side::Left:
+      return "left";
+    case Side::Right:
+      return "right";
+    case Side::None:
+      break;
   }
   return "none";
 }
 
 std::string_view side_name(Side s) {
   switch (s) {
-    case Side::Left: return "Left";
-    case Side::Right: return "Right";
-    case Side::None: break;
+    case Side::Left:
+      return "Left";
+    case Side::Right:
+      return "Right";
+    case Side::None:
+      break;
   }
   return "None";
 }

@@ -1,8 +1,8 @@
 #include "protocol/trainer.hpp"
 
-#include <iterator>
-
 #include <fmt/format.h>
+
+#include <iterator>
 
 #include "protocol/fault_sink.hpp"
 #include "sexp/number.hpp"
@@ -91,7 +91,9 @@ class Decoder {
   static std::optional<double> num(const Value& v) {
     return v.is_atom() ? sexp::to_double(v.atom()) : std::nullopt;
   }
-  static std::optional<int> integer(const Value& v) { return v.is_atom() ? sexp::to_int(v.atom()) : std::nullopt; }
+  static std::optional<int> integer(const Value& v) {
+    return v.is_atom() ? sexp::to_int(v.atom()) : std::nullopt;
+  }
 
   template <class T>
   bool no_args(const Value& c, std::vector<TrainerCommand>& out, T command) {
@@ -135,7 +137,8 @@ class Decoder {
       if (!item.is_list()) return fault(item, std::string(c.head()) + ": expected (unum N) or (team SIDE)");
       bool handled = false;
       if (!player_item(item, unum, team, handled)) return false;
-      if (!handled) return fault(item, std::string(c.head()) + ": unknown key '" + std::string(item.head()) + "'");
+      if (!handled)
+        return fault(item, std::string(c.head()) + ": unknown key '" + std::string(item.head()) + "'");
     }
     return true;
   }

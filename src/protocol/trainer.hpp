@@ -1,12 +1,11 @@
 #pragma once
 // Monitor/trainer commands (rcssserver3d.md 7.3), as the server receives them on port 3200.
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "protocol/action.hpp"
 #include "protocol/side.hpp"
@@ -26,22 +25,39 @@ struct TrainerBall {  // (ball (pos x y z)(vel x y z))
   std::optional<Eigen::Vector3d> pos;
   std::optional<Eigen::Vector3d> vel;
 };
-struct TrainerPlayMode { std::string name; };
-struct TrainerKickOff { Side side = Side::None; };
+struct TrainerPlayMode {
+  std::string name;
+};
+struct TrainerKickOff {
+  Side side = Side::None;
+};
 struct TrainerDropBall {};
-struct TrainerTime { double time = 0.0; };
-struct TrainerScore { std::optional<int> left; std::optional<int> right; };
-struct TrainerSelect { std::optional<int> unum; std::optional<Side> team; };  // (select) = next player
-struct TrainerKill { std::optional<int> unum; std::optional<Side> team; };    // empty = the selected one
-struct TrainerRepos { std::optional<int> unum; std::optional<Side> team; };
+struct TrainerTime {
+  double time = 0.0;
+};
+struct TrainerScore {
+  std::optional<int> left;
+  std::optional<int> right;
+};
+struct TrainerSelect {
+  std::optional<int> unum;
+  std::optional<Side> team;
+};  // (select) = next player
+struct TrainerKill {
+  std::optional<int> unum;
+  std::optional<Side> team;
+};  // empty = the selected one
+struct TrainerRepos {
+  std::optional<int> unum;
+  std::optional<Side> team;
+};
 struct TrainerReqFullState {};
 struct TrainerKillSim {};
 struct TrainerGetAck {};
 
-using TrainerCommand =
-    std::variant<TrainerAgent, TrainerBall, TrainerPlayMode, TrainerKickOff, TrainerDropBall, TrainerTime,
-                 TrainerScore, TrainerSelect, TrainerKill, TrainerRepos, TrainerReqFullState, TrainerKillSim,
-                 TrainerGetAck>;
+using TrainerCommand = std::variant<TrainerAgent, TrainerBall, TrainerPlayMode, TrainerKickOff,
+                                    TrainerDropBall, TrainerTime, TrainerScore, TrainerSelect, TrainerKill,
+                                    TrainerRepos, TrainerReqFullState, TrainerKillSim, TrainerGetAck>;
 
 // Decodes one framed trainer message (it may hold several commands). Never throws on bad input: faults are
 // appended to `faults` (reusing ActionFault: byte offset and what) and the good commands are returned.

@@ -23,8 +23,8 @@ std::optional<double> to_double(std::string_view atom) {
   const char first = atom[0] == '-' && atom.size() > 1 ? atom[1] : atom[0];
   if (!((first >= '0' && first <= '9') || first == '.')) return std::nullopt;
   double value = 0.0;
-  const auto [ptr, ec] = std::from_chars(atom.data(), atom.data() + atom.size(), value,
-                                         std::chars_format::general);
+  const auto [ptr, ec] =
+      std::from_chars(atom.data(), atom.data() + atom.size(), value, std::chars_format::general);
   if (ec != std::errc() || ptr != atom.data() + atom.size() || !std::isfinite(value)) return std::nullopt;
   return value;
 }

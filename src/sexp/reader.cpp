@@ -6,12 +6,18 @@ namespace kicklab::sexp {
 
 std::string_view error_name(ErrorCode code) {
   switch (code) {
-    case ErrorCode::None: return "no error";
-    case ErrorCode::UnexpectedClose: return "unexpected ')'";
-    case ErrorCode::Unterminated: return "unterminated list (missing ')')";
-    case ErrorCode::Garbage: return "byte outside printable ASCII";
-    case ErrorCode::EmptyList: return "empty list '()'";
-    case ErrorCode::TooDeep: return "nesting too deep";
+    case ErrorCode::None:
+      return "no error";
+    case ErrorCode::UnexpectedClose:
+      return "unexpected ')'";
+    case ErrorCode::Unterminated:
+      return "unterminated list (missing ')')";
+    case ErrorCode::Garbage:
+      return "byte outside printable ASCII";
+    case ErrorCode::EmptyList:
+      return "empty list '()'";
+    case ErrorCode::TooDeep:
+      return "nesting too deep";
   }
   return "unknown error";
 }
@@ -95,7 +101,9 @@ Error Document::parse(std::string_view text, const Options& options) {
   while (i < n) {
     const auto c = static_cast<unsigned char>(data[i]);
     switch (kTable.cls[c]) {
-      case ByteClass::Space: ++i; break;
+      case ByteClass::Space:
+        ++i;
+        break;
       case ByteClass::Open: {
         if (open_.size() >= options.max_depth) return fail(ErrorCode::TooDeep, i);
         const auto idx = static_cast<std::uint32_t>(nodes_.size());
@@ -127,7 +135,8 @@ Error Document::parse(std::string_view text, const Options& options) {
         if (open_.empty()) root_done();
         break;
       }
-      case ByteClass::Bad: return fail(ErrorCode::Garbage, i);
+      case ByteClass::Bad:
+        return fail(ErrorCode::Garbage, i);
     }
   }
   if (!open_.empty()) return fail(ErrorCode::Unterminated, n);

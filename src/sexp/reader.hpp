@@ -47,13 +47,13 @@ class Value {
   bool valid() const { return doc_ != nullptr; }
   bool is_atom() const;
   bool is_list() const;
-  std::string_view atom() const;       // the atom's text; "" for a list
-  std::size_t offset() const;          // byte offset of the atom or of the list's '('
-  std::size_t end_offset() const;      // one past the atom or the list's ')'
-  std::size_t size() const;            // number of children (0 for an atom)
+  std::string_view atom() const;          // the atom's text; "" for a list
+  std::size_t offset() const;             // byte offset of the atom or of the list's '('
+  std::size_t end_offset() const;         // one past the atom or the list's ')'
+  std::size_t size() const;               // number of children (0 for an atom)
   Value operator[](std::size_t i) const;  // i-th child (linear); invalid Value if out of range
-  Value next() const;                  // next sibling; invalid Value at the end
-  Value first() const;                 // first child; invalid Value if none
+  Value next() const;                     // next sibling; invalid Value at the end
+  Value first() const;                    // first child; invalid Value if none
   // The first child's atom for a list like (name ...), "" otherwise.
   std::string_view head() const;
   // For a list (name ...): the first direct child list whose head is `name`; invalid if none.
@@ -126,10 +126,10 @@ class Document {
   friend class Value;
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   struct Node {
-    std::uint32_t begin = 0;  // byte offset of the atom / the '('
-    std::uint32_t end = 0;    // one past the atom / the ')'
-    std::uint32_t next = kNone;         // next sibling
-    std::uint32_t children = 0;         // lists: number of children
+    std::uint32_t begin = 0;     // byte offset of the atom / the '('
+    std::uint32_t end = 0;       // one past the atom / the ')'
+    std::uint32_t next = kNone;  // next sibling
+    std::uint32_t children = 0;  // lists: number of children
     bool list = false;
   };
   std::string_view text_;

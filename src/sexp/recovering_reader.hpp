@@ -38,7 +38,8 @@ void for_each_expression(std::string_view text, Document& doc, OnExpr&& on_expr,
     on_fault(pos + e.offset, error_name(e.code));
     if (e.code == ErrorCode::Unterminated) return;
     std::size_t s = good_end;
-    while (s < slice.size() && (slice[s] == ' ' || slice[s] == '\t' || slice[s] == '\n' || slice[s] == '\r')) ++s;
+    while (s < slice.size() && (slice[s] == ' ' || slice[s] == '\t' || slice[s] == '\n' || slice[s] == '\r'))
+      ++s;
     std::size_t resume = 0;
     if (s < slice.size() && slice[s] == '(') {
       std::size_t depth = 0;

@@ -25,7 +25,8 @@ namespace ks = kicklab::sexp;
 namespace {
 
 [[noreturn]] void violated(const char* what, std::string_view detail) {
-  std::fprintf(stderr, "invariant violated: %s: %.*s\n", what, static_cast<int>(detail.size()), detail.data());
+  std::fprintf(stderr, "invariant violated: %s: %.*s\n", what, static_cast<int>(detail.size()),
+               detail.data());
   std::abort();
 }
 
@@ -36,14 +37,16 @@ void check_reader(std::string_view text) {
   std::size_t roots = 0;
   for (const ks::Value& v : doc.roots()) {
     ++roots;
-    if (v.end_offset() > text.size() || v.offset() >= v.end_offset()) violated("root outside the message", text);
+    if (v.end_offset() > text.size() || v.offset() >= v.end_offset())
+      violated("root outside the message", text);
     if (v.is_list() && (text[v.offset()] != '(' || text[v.end_offset() - 1] != ')'))
       violated("list not delimited by parentheses", text);
   }
   if (roots != doc.root_count()) violated("root count", text);
   std::size_t faults = 0;
   ks::for_each_expression(
-      text, doc, [&](const ks::Value& v, std::size_t base) {
+      text, doc,
+      [&](const ks::Value& v, std::size_t base) {
         if (base + v.end_offset() > text.size()) violated("recovered expression outside the message", text);
       },
       [&](std::size_t offset, std::string_view) {
@@ -74,7 +77,8 @@ void check_trainer(std::string_view text) {
     const std::string written = kp::write_trainer(c);
     std::vector<kp::ActionFault> again;
     const auto back = kp::decode_trainer(written, again);
-    if (!again.empty() || back.size() != 1) violated("written trainer command does not decode cleanly", written);
+    if (!again.empty() || back.size() != 1)
+      violated("written trainer command does not decode cleanly", written);
     if (kp::write_trainer(back[0]) != written) violated("trainer round trip", written);
   }
 }
@@ -90,7 +94,8 @@ void check_perception(std::string_view text) {
   // Written text is canonical: parsing and writing it again changes nothing.
   const std::string written = kp::write_perception(p);
   try {
-    if (kp::write_perception(kp::parse_perception(written)) != written) violated("perception round trip", written);
+    if (kp::write_perception(kp::parse_perception(written)) != written)
+      violated("perception round trip", written);
   } catch (const kp::ParseError&) {
     violated("written perception does not parse", written);
   }

@@ -1,8 +1,8 @@
 #include "protocol/action.hpp"
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "fixture_lines.hpp"
 #include "shared_dir.hpp"
@@ -44,7 +44,7 @@ struct FaultCase {
 TEST(Action, FaultsNameTheOffsetAndTheGoodEffectorsStillArrive) {
   const FaultCase cases[] = {
       {"(he1 1.0)(kick 3)(syn)", 9, "unknown effector"},
-      {"(he1 1.0)(he3 1.0)(syn)", 9, "unknown effector"},            // no such Nao hinge
+      {"(he1 1.0)(he3 1.0)(syn)", 9, "unknown effector"},  // no such Nao hinge
       {"(he1 1.0)(rle8 1.0)(syn)", 9, "unknown effector"},
       {"(he1 1.0)(he2 fast)(syn)", 14, "not a number"},
       {"(he1 1.0)(he2 nan)(syn)", 14, "not a number"},
@@ -54,8 +54,8 @@ TEST(Action, FaultsNameTheOffsetAndTheGoodEffectorsStillArrive) {
       {"(he1 1.0)(say abcdefghijklmnopqrstu)(syn)", 14, "longer than 20"},
       {"(he1 1.0)(say two words)(syn)", 9, "say"},
       {"(he1 1.0)(say (x))(syn)", 9, "say"},
-      {"(he1 1.0)(say caf\xC3\xA9)(syn)", 17, "printable"},           // non-ASCII byte
-      {"(he1 1.0)(say a\tb)(syn)", 9, "say"},                          // a tab splits the word
+      {"(he1 1.0)(say caf\xC3\xA9)(syn)", 17, "printable"},  // non-ASCII byte
+      {"(he1 1.0)(say a\tb)(syn)", 9, "say"},                // a tab splits the word
       {"(he1 1.0)(scene)(syn)", 9, "scene"},
       {"(he1 1.0)(scene x.rsg two)(syn)", 22, "integer"},
       {"(he1 1.0)(init (unum one))(syn)", 21, "unum"},
@@ -65,7 +65,8 @@ TEST(Action, FaultsNameTheOffsetAndTheGoodEffectorsStillArrive) {
       {"(he1 1.0)(he2 \x01)(syn)", 14, "printable"},
       {"(he1 1.0)()(syn)", 9, "empty list"},
       {"(he1 1.0)garbage(syn)", 9, "atom"},
-      {"(he1 1.0)(((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((he2 1))))))))))))))))))))))))))))"
+      {"(he1 1.0)(((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((he2 "
+       "1))))))))))))))))))))))))))))"
        "))))))))))))))))))))))))))))))))))))))))(syn)",
        73, "too deep"},
   };

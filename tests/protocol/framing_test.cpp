@@ -1,8 +1,8 @@
 #include "protocol/framing.hpp"
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 namespace kp = kicklab::protocol;
 

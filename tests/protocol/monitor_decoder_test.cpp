@@ -1,9 +1,9 @@
 #include "protocol/monitor_decoder.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "fixture_lines.hpp"
 #include "shared_dir.hpp"
@@ -19,7 +19,8 @@ const std::string kFull =
     "((FieldLength 30)(BallRadius 0.042)(play_modes BeforeKickOff KickOff_Left KickOff_Right PlayOn)(time 0)"
     "(half 1)(score_left 0)(score_right 0)(play_mode 0)(team_left Test))(RSG 0 1)("
     "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 -10 10 10 1)(nd Light (setDiffuse 1 1 1 1)))"
-    "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 1 2 0.042 1)(nd StaticMesh (setVisible 1) (load models/soccerball.obj)"
+    "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 1 2 0.042 1)(nd StaticMesh (setVisible 1) (load "
+    "models/soccerball.obj)"
     " (sSc 0.042 0.042 0.042)(resetMaterials soccerball_rcs-soccerball.png)))"
     "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 10 0 0 1)(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 -3 0.5 0.38 1)"
     "(nd TRF (SLT -1 3.82137e-15 8.74228e-08 -0 8.74228e-08 4.37114e-08 1 0 0 1 -4.37114e-08 0 0 0 0 1)"
@@ -61,8 +62,10 @@ TEST(MonitorDecoder, UpdatesApplyByPreOrderIndex) {
   kp::MonitorDecoder d;
   d.apply(kFull);
   const std::string update =
-      "((time 0.04)(play_mode 3)(score_left 1))(RDS 0 1)((nd(nd))(nd (SLT 1 0 0 0 0 1 0 0 0 0 1 0 4 -1 0.042 1)"
-      "(nd StaticMesh))(nd(nd (SLT 0 1 0 0 -1 0 0 0 0 0 1 0 -3 0.5 0.2 1)(nd(nd StaticMesh (setVisible 0))))))";
+      "((time 0.04)(play_mode 3)(score_left 1))(RDS 0 1)((nd(nd))(nd (SLT 1 0 0 0 0 1 0 0 0 0 1 0 4 -1 0.042 "
+      "1)"
+      "(nd StaticMesh))(nd(nd (SLT 0 1 0 0 -1 0 0 0 0 0 1 0 -3 0.5 0.2 1)(nd(nd StaticMesh (setVisible "
+      "0))))))";
   ASSERT_EQ(d.apply(update), Kind::Update);
   EXPECT_EQ(d.predicates().play_mode_name(), "PlayOn");
   EXPECT_EQ(d.predicates().score_left, 1);
@@ -72,7 +75,8 @@ TEST(MonitorDecoder, UpdatesApplyByPreOrderIndex) {
   const auto agents = d.agents();
   ASSERT_EQ(agents.size(), 1u);
   EXPECT_NEAR((agents[0].position() - Eigen::Vector3d(7, 0.5, 0.2)).norm(), 0.0, 1e-12);
-  // Column-major SLT "0 1 0 0 -1 0 0 0 ...": the local x axis (column 0) now points to world +y, local y to -x.
+  // Column-major SLT "0 1 0 0 -1 0 0 0 ...": the local x axis (column 0) now points to world +y, local y to
+  // -x.
   EXPECT_NEAR(agents[0].torso(1, 0), 1.0, 1e-12);
   EXPECT_NEAR(agents[0].torso(0, 1), -1.0, 1e-12);
   EXPECT_FALSE(d.nodes()[7].visible);

@@ -1,8 +1,8 @@
 #include "protocol/perception.hpp"
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "fixture_lines.hpp"
 #include "shared_dir.hpp"
@@ -37,18 +37,19 @@ TEST(Perception, ParsesEveryItemOfARealMessage) {
   ASSERT_NE(p.force("lf"), nullptr);
   EXPECT_DOUBLE_EQ(p.force("lf")->force.z(), 103.49);
   EXPECT_DOUBLE_EQ(p.force("lf")->center.y(), -0.01);
-  const std::vector<kp::PerceptKind> order = {kp::PerceptKind::Time,  kp::PerceptKind::GameState,
-                                              kp::PerceptKind::Gyro,  kp::PerceptKind::Accel,
-                                              kp::PerceptKind::Joint, kp::PerceptKind::Joint,
-                                              kp::PerceptKind::Force};
+  const std::vector<kp::PerceptKind> order = {
+      kp::PerceptKind::Time,  kp::PerceptKind::GameState, kp::PerceptKind::Gyro, kp::PerceptKind::Accel,
+      kp::PerceptKind::Joint, kp::PerceptKind::Joint,     kp::PerceptKind::Force};
   EXPECT_EQ(p.order, order);
   EXPECT_EQ(kp::write_perception(p), kFirst);
 }
 
 TEST(Perception, ParsesVisionWithObjectsPlayersAndLines) {
   const std::string msg =
-      "(See (G2R (pol 18.03 -9.44 0.86)) (B (pol 18.57 -5.03 -1.50)) (P (team Test) (id 1) (rlowerarm (pol 0.19 "
-      "-34.70 -21.03)) (llowerarm (pol 0.19 34.13 -21.28))) (P (team Opp) (id 4) (head (pol 6.00 -5.93 -0.03))) "
+      "(See (G2R (pol 18.03 -9.44 0.86)) (B (pol 18.57 -5.03 -1.50)) (P (team Test) (id 1) (rlowerarm (pol "
+      "0.19 "
+      "-34.70 -21.03)) (llowerarm (pol 0.19 34.13 -21.28))) (P (team Opp) (id 4) (head (pol 6.00 -5.93 "
+      "-0.03))) "
       "(L (pol 7.41 59.93 -4.03) (pol 5.13 -60.08 -6.13)))";
   const kp::Perception p = kp::parse_perception(msg);
   ASSERT_TRUE(p.see);
@@ -78,7 +79,8 @@ TEST(Perception, ParsesHearLabelledUnlabelledSelfAndDirected) {
   EXPECT_DOUBLE_EQ(p.hear[1].direction_deg, -0.11);
   EXPECT_EQ(p.hear[2].team, "");
   EXPECT_DOUBLE_EQ(p.hear[2].time, 12.3);
-  EXPECT_EQ(kp::write_perception(p), "(hear Test 0.00 self hello123)(hear Opp 0.42 -0.11 oppSays)(hear 12.30 63.78 x)");
+  EXPECT_EQ(kp::write_perception(p),
+            "(hear Test 0.00 self hello123)(hear Opp 0.42 -0.11 oppSays)(hear 12.30 63.78 x)");
 }
 
 TEST(Perception, UnknownItemsAreKeptByNameNotFatal) {
@@ -116,9 +118,9 @@ TEST(PerceptionWriter, PrintsTwoDecimalsLikeRcssserver3dIncludingNegativeZero) {
   std::string out;
   kp::PerceptionWriter w(out);
   w.time(93.6);
-  w.joint("hj1", -0.001);   // rounds to -0.00, as printf("%.2f") does
-  w.joint("hj2", 0.005);    // the binary value is just above .005: printf rounds it up to 0.01
-  w.joint("raj1", 119.455); // binary value below .455: 119.45
+  w.joint("hj1", -0.001);    // rounds to -0.00, as printf("%.2f") does
+  w.joint("hj2", 0.005);     // the binary value is just above .005: printf rounds it up to 0.01
+  w.joint("raj1", 119.455);  // binary value below .455: 119.45
   w.gyro("torso", Eigen::Vector3d(0.0, -1e-9, 1234.567));
   kp::GameStatePercept gs;
   gs.score_left = 2;
@@ -169,7 +171,8 @@ TEST(Perception, EveryFixtureLineRoundTripsByteForByte) {
 
 TEST(PerceptionParser, ReusedParserGivesWhatAFreshParseGives) {
   kp::PerceptionParser parser;
-  const std::string see = "(time (now 3.00))(See (B (pol 1.00 2.00 3.00)) (L (pol 1.00 2.00 3.00) (pol 4.00 5.00 6.00)))";
+  const std::string see =
+      "(time (now 3.00))(See (B (pol 1.00 2.00 3.00)) (L (pol 1.00 2.00 3.00) (pol 4.00 5.00 6.00)))";
   EXPECT_EQ(kp::write_perception(parser.parse(kFirst)), kFirst);
   EXPECT_EQ(kp::write_perception(parser.parse(see)), see);  // nothing of the first message left over
   EXPECT_TRUE(parser.parse(see).joints.empty());

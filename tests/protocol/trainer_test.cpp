@@ -1,10 +1,10 @@
 #include "protocol/trainer.hpp"
 
-#include <fstream>
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "shared_dir.hpp"
 
@@ -24,7 +24,8 @@ std::vector<kp::TrainerCommand> decode_ok(const std::string& text) {
 TEST(Trainer, DecodesEveryCommandOfTheSpec) {
   const auto cmds = decode_ok(
       "(agent (unum 1)(team Left)(pos -5.0 1.0 0.4))(agent (unum 2)(team Right)(move -6.0 -1.0 0.4 90))"
-      "(agent (unum 1)(team Left)(battery 100))(agent)(ball (pos 1.0 2.0 0.042)(vel 0 0 0))(ball (vel 3.0 0.0 0.0))"
+      "(agent (unum 1)(team Left)(battery 100))(agent)(ball (pos 1.0 2.0 0.042)(vel 0 0 0))(ball (vel 3.0 "
+      "0.0 0.0))"
       "(playMode PlayOn)(kickOff None)(dropBall)(time 100)(score (left 2)(right 1))(select (unum -1))(select)"
       "(kill (unum 2)(team Left))(kill)(repos (unum 1)(team Right))(reqfullstate)(killsim)(getAck)");
   ASSERT_EQ(cmds.size(), 19u);
@@ -100,11 +101,19 @@ TEST(Trainer, WriteThenDecodeRoundTripsEveryKind) {
   agent.move_pos = Eigen::Vector3d(-6.0, -1.25, 0.4);
   agent.move_rot_deg = 1.0 / 3.0;
   kp::TrainerBall ball{Eigen::Vector3d(14.0, 0.3, 0.042), Eigen::Vector3d(4.0, 0.0, -0.5)};
-  const std::vector<kp::TrainerCommand> cmds = {
-      agent, ball, kp::TrainerPlayMode{"corner_kick_left"}, kp::TrainerKickOff{kp::Side::Left},
-      kp::TrainerDropBall{}, kp::TrainerTime{12.5}, kp::TrainerScore{2, std::nullopt},
-      kp::TrainerSelect{1, kp::Side::Left}, kp::TrainerKill{}, kp::TrainerRepos{1, kp::Side::Right},
-      kp::TrainerReqFullState{}, kp::TrainerKillSim{}, kp::TrainerGetAck{}};
+  const std::vector<kp::TrainerCommand> cmds = {agent,
+                                                ball,
+                                                kp::TrainerPlayMode{"corner_kick_left"},
+                                                kp::TrainerKickOff{kp::Side::Left},
+                                                kp::TrainerDropBall{},
+                                                kp::TrainerTime{12.5},
+                                                kp::TrainerScore{2, std::nullopt},
+                                                kp::TrainerSelect{1, kp::Side::Left},
+                                                kp::TrainerKill{},
+                                                kp::TrainerRepos{1, kp::Side::Right},
+                                                kp::TrainerReqFullState{},
+                                                kp::TrainerKillSim{},
+                                                kp::TrainerGetAck{}};
   std::string all;
   for (const auto& c : cmds) all += kp::write_trainer(c);
   const auto back = decode_ok(all);

@@ -1,12 +1,12 @@
 #include "sexp/number.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace ks = kicklab::sexp;
 
@@ -53,10 +53,34 @@ std::string fixed2(double v) {
 }  // namespace
 
 TEST(SexpNumber, Fixed2MatchesPrintfOnEdgeCases) {
-  const double cases[] = {0.0,    -0.0,   0.001,  -0.001, 0.005,   -0.005, 0.125,   0.375,  -0.625,
-                          1.005,  0.045,  2.675,  99.995, 999.995, 0.0049999999999999, 0.015, 1e12 + 0.125,
-                          9.99e12, 1e13,  -1e13,  1e300,  5e-324,  0.245, 29.42,    103.49, -60.08,
-                          std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+  const double cases[] = {0.0,
+                          -0.0,
+                          0.001,
+                          -0.001,
+                          0.005,
+                          -0.005,
+                          0.125,
+                          0.375,
+                          -0.625,
+                          1.005,
+                          0.045,
+                          2.675,
+                          99.995,
+                          999.995,
+                          0.0049999999999999,
+                          0.015,
+                          1e12 + 0.125,
+                          9.99e12,
+                          1e13,
+                          -1e13,
+                          1e300,
+                          5e-324,
+                          0.245,
+                          29.42,
+                          103.49,
+                          -60.08,
+                          std::numeric_limits<double>::infinity(),
+                          -std::numeric_limits<double>::infinity(),
                           std::nan("")};
   for (const double v : cases) EXPECT_EQ(fixed2(v), printf2(v)) << v;
   EXPECT_EQ(fixed2(-0.001), "-0.00");
@@ -73,7 +97,8 @@ TEST(SexpNumber, Fixed2MatchesPrintfOnMillionsOfValues) {
     if (i % 4 == 1) v = std::round(v * 1000.0) / 1000.0;  // values near a rounding boundary
     if (i % 4 == 2) v = std::round(v * 8.0) / 8.0;        // exact ties
     if (i % 4 == 3) v = std::ldexp(v, exponent(rng));
-    if (fixed2(v) != printf2(v) && mismatches++ < 5) ADD_FAILURE() << v << ": " << fixed2(v) << " vs " << printf2(v);
+    if (fixed2(v) != printf2(v) && mismatches++ < 5)
+      ADD_FAILURE() << v << ": " << fixed2(v) << " vs " << printf2(v);
   }
   EXPECT_EQ(mismatches, 0);
 }

@@ -1,9 +1,9 @@
 #include "sexp/reader.hpp"
 
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "shared_dir.hpp"
 
@@ -52,12 +52,9 @@ struct BadCase {
 
 TEST(SexpReader, ReportsEachFaultWithItsByteOffsetAndKeepsTheGoodPrefix) {
   const BadCase cases[] = {
-      {"(a 1))", ks::ErrorCode::UnexpectedClose, 5, 1},
-      {")", ks::ErrorCode::UnexpectedClose, 0, 0},
-      {"(a 1)(b (c 2)", ks::ErrorCode::Unterminated, 13, 1},
-      {"(a \x01)", ks::ErrorCode::Garbage, 3, 0},
-      {"(a 1)(b \xC3\xA9)", ks::ErrorCode::Garbage, 8, 1},
-      {"(a 1)(b ())", ks::ErrorCode::EmptyList, 8, 1},
+      {"(a 1))", ks::ErrorCode::UnexpectedClose, 5, 1},      {")", ks::ErrorCode::UnexpectedClose, 0, 0},
+      {"(a 1)(b (c 2)", ks::ErrorCode::Unterminated, 13, 1}, {"(a \x01)", ks::ErrorCode::Garbage, 3, 0},
+      {"(a 1)(b \xC3\xA9)", ks::ErrorCode::Garbage, 8, 1},   {"(a 1)(b ())", ks::ErrorCode::EmptyList, 8, 1},
   };
   for (const BadCase& c : cases) {
     ks::Document doc;
@@ -116,8 +113,8 @@ TEST(SexpReader, ReusedDocumentGivesTheSameTreeAsAFreshOne) {
 
 // Every recorded rcssserver3d message (agent and monitor side) is well-formed for the reader.
 TEST(SexpReader, ParsesEveryRecordedMessage) {
-  const char* files[] = {"agent_msgs.txt",      "agent_msgs.txt.sent",    "monitor_msgs.txt",
-                         "rules_agent_O1.txt",  "rules_agent_T1.txt",     "rules_agent_T2.txt",
+  const char* files[] = {"agent_msgs.txt",          "agent_msgs.txt.sent",   "monitor_msgs.txt",
+                         "rules_agent_O1.txt",      "rules_agent_T1.txt",    "rules_agent_T2.txt",
                          "rules_agent_T1.txt.sent", "rules_monitor_msgs.txt"};
   for (const char* f : files) {
     KICKLAB_SHARED_FILE_OR_SKIP(path, std::string("fixtures/rcssserver3d/") + f);

@@ -1,9 +1,9 @@
 #include "sexp/recovering_reader.hpp"
 
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace ks = kicklab::sexp;
 
