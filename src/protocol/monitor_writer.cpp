@@ -1,7 +1,7 @@
 #include "protocol/monitor_writer.hpp"
 
 #include <cmath>
-#include <cstdio>
+#include <charconv>
 #include <stdexcept>
 
 namespace kicklab::protocol {
@@ -10,7 +10,14 @@ namespace {
 // SparkMonitor sends an SLT in an update only when some entry moved by more than this.
 constexpr double kSltPrecision = 0.005;
 
-void append_number(std::string& out, double v) { out += monitor_number(v); }
+// rcssserver3d streams floats with the default precision of 6 significant digits: printf's %.6g of the
+// float value. std::to_chars with chars_format::general and precision 6 is specified to give the same text.
+void append_number(std::string& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<double>(static_cast<float>(v)),
+                               std::chars_format::general, 6);
+  out.append(buf, r.ptr);
+}
 
 void append_numbers(std::string& out, const double* v, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
@@ -85,10 +92,9 @@ std::size_t count_nodes(const std::vector<MonitorSceneNode>& nodes) {
 }  // namespace
 
 std::string monitor_number(double v) {
-  // rcssserver3d streams floats with the default precision of 6 significant digits (like %g).
-  char buf[32];
-  const int n = std::snprintf(buf, sizeof buf, "%g", static_cast<double>(static_cast<float>(v)));
-  return std::string(buf, static_cast<std::size_t>(n));
+  std::string out;
+  append_number(out, v);
+  return out;
 }
 
 void MonitorWriter::write_full(std::string& out, const MonitorSceneNode& node) {

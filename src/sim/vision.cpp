@@ -136,14 +136,14 @@ VisionPerceptor::VisionPerceptor(const VisionSpec& spec, std::mt19937_64& rng) :
 
 VisionPerceptor::VisionPerceptor(const VisionSpec& spec) : spec_(spec) { spec_.noise = false; }
 
-void VisionPerceptor::add_noise(protocol::Polar& pol, std::mt19937_64& rng) const {
+VisionPerceptor::Noise::Noise(const VisionSpec& spec)
+    : dist(0.0, spec.sigma_dist_percent), theta(0.0, spec.sigma_theta_deg), phi(0.0, spec.sigma_phi_deg) {}
+
+void VisionPerceptor::add_noise(protocol::Polar& pol, Noise& noise, std::mt19937_64& rng) const {
   if (!spec_.noise) return;
-  std::normal_distribution<double> dist(0.0, spec_.sigma_dist_percent);
-  std::normal_distribution<double> theta(0.0, spec_.sigma_theta_deg);
-  std::normal_distribution<double> phi(0.0, spec_.sigma_phi_deg);
-  pol.distance += dist(rng) * pol.distance / 100.0;
-  pol.theta_deg += theta(rng);
-  pol.phi_deg += phi(rng);
+  pol.distance += noise.dist(rng) * pol.distance / 100.0;
+  pol.theta_deg += noise.theta(rng);
+  pol.phi_deg += noise.phi(rng);
 }
 
 protocol::See VisionPerceptor::see(const Eigen::Isometry3d& camera, const VisionScene& scene,
@@ -152,6 +152,7 @@ protocol::See VisionPerceptor::see(const Eigen::Isometry3d& camera, const Vision
   const Eigen::Vector3d origin = camera.translation();
   const double half_h = spec_.horizontal_cone_deg / 2.0;
   const double half_v = spec_.vertical_cone_deg / 2.0;
+  Noise noise(spec_);  // one set of distributions per See (they draw normals in pairs)
 
   // An object point: the distance is taken before the calibration offset, the angles after it.
   auto look = [&](const Eigen::Vector3d& world_point) -> std::optional<protocol::Polar> {
@@ -161,7 +162,7 @@ protocol::See VisionPerceptor::see(const Eigen::Isometry3d& camera, const Vision
     protocol::Polar pol = camera_polar(to_camera * off);
     if (std::abs(pol.theta_deg) > half_h || std::abs(pol.phi_deg) > half_v) return std::nullopt;
     pol.distance = rel.norm();
-    add_noise(pol, rng);
+    add_noise(pol, noise, rng);
     return pol;
   };
 
@@ -185,8 +186,8 @@ protocol::See VisionPerceptor::see(const Eigen::Isometry3d& camera, const Vision
     auto cut = clip_to_view(a, b, spec_);
     if (!cut) continue;
     protocol::SeenLine seen{camera_polar(cut->first), camera_polar(cut->second)};
-    add_noise(seen.a, rng);
-    add_noise(seen.b, rng);
+    add_noise(seen.a, noise, rng);
+    add_noise(seen.b, noise, rng);
     out.lines.push_back(seen);
   }
   return out;

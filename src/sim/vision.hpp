@@ -85,7 +85,11 @@ class VisionPerceptor {
   protocol::See see(const Eigen::Isometry3d& camera, const VisionScene& scene, std::mt19937_64& rng) const;
 
  private:
-  void add_noise(protocol::Polar& pol, std::mt19937_64& rng) const;
+  struct Noise {
+    explicit Noise(const VisionSpec& spec);
+    std::normal_distribution<double> dist, theta, phi;
+  };
+  void add_noise(protocol::Polar& pol, Noise& noise, std::mt19937_64& rng) const;
   VisionSpec spec_;
   Eigen::Vector3d calibration_ = Eigen::Vector3d::Zero();
 };
