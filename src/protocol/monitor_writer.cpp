@@ -1,7 +1,7 @@
 #include "protocol/monitor_writer.hpp"
 
-#include <cmath>
 #include <charconv>
+#include <cmath>
 #include <stdexcept>
 
 namespace kicklab::protocol {
@@ -52,13 +52,14 @@ void append_number_pred(std::string& out, const char* name, double v) {
 
 void append_fouls(std::string& out, const MonitorGameState& s) {
   for (const MonitorFoul& f : s.new_fouls) {
-    out += "(foul " + std::to_string(f.index) + ' ' + std::to_string(f.type) + ' ' + std::to_string(f.team) + ' ' +
-           std::to_string(f.unum) + ')';
+    out += "(foul " + std::to_string(f.index) + ' ' + std::to_string(f.type) + ' ' + std::to_string(f.team) +
+           ' ' + std::to_string(f.unum) + ')';
   }
 }
 
 void append_pass_mode(std::string& out, const MonitorGameState& s) {
-  if (s.pass_mode_score_wait_left) append_number_pred(out, "pass_mode_score_wait_left", *s.pass_mode_score_wait_left);
+  if (s.pass_mode_score_wait_left)
+    append_number_pred(out, "pass_mode_score_wait_left", *s.pass_mode_score_wait_left);
   if (s.pass_mode_score_wait_right)
     append_number_pred(out, "pass_mode_score_wait_right", *s.pass_mode_score_wait_right);
 }

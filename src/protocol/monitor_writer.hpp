@@ -6,14 +6,13 @@
 // significant digits: "6.35999", "-8.74228e-08", "-0"), an update's TRF carrying its SLT only when some
 // entry moved by more than 0.005 since the value last sent, meshes as (nd StaticMesh) / (nd SMN) with
 // (setVisible v) only when flagged, lights as (nd).
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "protocol/monitor_decoder.hpp"
 
@@ -26,7 +25,8 @@ struct MonitorMesh {
   bool single_material = false;  // SMN (one material, sMat) instead of StaticMesh (resetMaterials)
   bool visible = true;
   bool transparent = false;
-  std::vector<std::string> load;  // the atoms of (load ...): "models/naobody0.obj" or "StdCapsule" "0.015" "0.08"
+  std::vector<std::string>
+      load;  // the atoms of (load ...): "models/naobody0.obj" or "StdCapsule" "0.015" "0.08"
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
   std::vector<std::string> materials;
   // An update writes (setVisible v) for this mesh (rcssserver3d does so once for every new mesh and after
@@ -59,7 +59,7 @@ struct MonitorGameState {
   int score_left = 0;
   int score_right = 0;
   int play_mode = 0;
-  std::string team_left;   // written once known
+  std::string team_left;  // written once known
   std::string team_right;
   std::optional<double> pass_mode_score_wait_left;  // written while set
   std::optional<double> pass_mode_score_wait_right;

@@ -1,8 +1,8 @@
 #include "sim/monitor_scene.hpp"
 
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "robot/toml_reader.hpp"
 #include "sim/world.hpp"
@@ -217,12 +217,13 @@ void MonitorScene::add_robot(RobotId id, const robot::RobotModel& model) {
   r.has_body = true;
   const std::string type = std::to_string(model.type);
   for (const MonitorBodyVisuals& entry : data_.robot) {
-    if (!entry.types.empty() && std::find(entry.types.begin(), entry.types.end(), model.type) == entry.types.end())
+    if (!entry.types.empty() &&
+        std::find(entry.types.begin(), entry.types.end(), model.type) == entry.types.end())
       continue;
     const std::size_t body = model.body_by_name(entry.body);
     if (body == robot::RobotModel::npos)
-      throw std::invalid_argument(
-          fmt::format("monitor scene: model {} has no body \"{}\" for its monitor meshes", model.name, entry.body));
+      throw std::invalid_argument(fmt::format(
+          "monitor scene: model {} has no body \"{}\" for its monitor meshes", model.name, entry.body));
     MonitorBodyVisuals v = entry;
     for (MonitorVisual& vis : v.visuals) {
       for (std::string& a : vis.mesh.load) a = substitute(a, "{type}", type);
@@ -326,7 +327,8 @@ void MonitorScene::set_poses(const Eigen::Isometry3d& ball, const BodyPose& pose
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     MonitorSceneNode& top = scene_[data_.field.size() + i];
     const Robot& r = robots_[i];
-    for (std::size_t b = 0; b < r.bodies.size(); ++b) top.children[b].matrix = to_matrix(pose(r.id, r.bodies[b]));
+    for (std::size_t b = 0; b < r.bodies.size(); ++b)
+      top.children[b].matrix = to_matrix(pose(r.id, r.bodies[b]));
   }
 }
 

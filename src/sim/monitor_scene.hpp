@@ -4,6 +4,8 @@
 // then one subtree per robot: a top-level TRF (identity) holding a TRF per body with the body's world pose
 // and that body's meshes (data/monitor/nao.toml). It produces the stream's messages: a full state when the
 // scene changed (a robot added or removed, a team assigned) or one was requested, an update otherwise.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <filesystem>
 #include <functional>
@@ -12,9 +14,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "protocol/monitor_writer.hpp"
 #include "protocol/side.hpp"
@@ -104,7 +103,7 @@ class MonitorScene {
     bool has_body = false;
     bool selected = false;
     bool selection_changed = false;
-    std::vector<std::size_t> bodies;  // model body index of each body TRF, in order
+    std::vector<std::size_t> bodies;          // model body index of each body TRF, in order
     std::vector<MonitorBodyVisuals> visuals;  // the entries of this type, with {type} substituted
     bool announce = true;  // its meshes still owe rcssserver3d's first (setVisible v) in an update
   };

@@ -35,7 +35,8 @@ bool intersect(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen
 }
 
 // The point of the 3D segment from e to b whose pin-hole projection is `image` (on the focal plane).
-Eigen::Vector3d point_projecting_to(const Eigen::Vector3d& e, const Eigen::Vector3d& b, const Eigen::Vector2d& image) {
+Eigen::Vector3d point_projecting_to(const Eigen::Vector3d& e, const Eigen::Vector3d& b,
+                                    const Eigen::Vector2d& image) {
   const Eigen::Vector3d d = b - e;
   // f * x(s) = ix * y(s) and f * z(s) = iy * y(s): use the better conditioned of the two equations.
   const double den_x = kFocalLength * d.x() - image.x() * d.y();
@@ -66,8 +67,8 @@ bool in_view(const Eigen::Vector3d& v, const VisionSpec& spec) {
 }
 
 std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> clip_to_view(const Eigen::Vector3d& begin,
-                                                                      const Eigen::Vector3d& end,
-                                                                      const VisionSpec& spec) {
+                                                                        const Eigen::Vector3d& end,
+                                                                        const VisionSpec& spec) {
   Eigen::Vector3d b = begin;
   Eigen::Vector3d e = end;
   bool see_b = in_view(b, spec);

@@ -16,15 +16,14 @@
 // - order: static objects in the order given (flags and goal posts in scene order, then the ball), then
 //   players in the order given (creation order; the observer included), then lines in the order given.
 //   A player whose team is still unknown (no init yet) is not reported; nor is one with no part in view.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "protocol/perception.hpp"
 #include "sim/spec.hpp"
@@ -46,8 +45,8 @@ struct VisionPlayer {
 
 // Everything a camera could report, in world coordinates and in rcssserver3d's order.
 struct VisionScene {
-  std::vector<VisionPoint> objects;    // flags and goal posts, then the ball "B"
-  std::vector<VisionPlayer> players;   // every robot, including the one that looks
+  std::vector<VisionPoint> objects;   // flags and goal posts, then the ball "B"
+  std::vector<VisionPlayer> players;  // every robot, including the one that looks
   std::vector<LineSegment> lines;
 };
 
@@ -61,8 +60,8 @@ bool in_view(const Eigen::Vector3d& camera_local, const VisionSpec& spec);
 // is visible. The returned ends are camera-frame points (begin, end); when both ends had to be cut the
 // order of the cut points follows rcssserver3d (image edges top, bottom, left, right), not the segment.
 std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> clip_to_view(const Eigen::Vector3d& begin,
-                                                                      const Eigen::Vector3d& end,
-                                                                      const VisionSpec& spec);
+                                                                        const Eigen::Vector3d& end,
+                                                                        const VisionSpec& spec);
 
 // Whether the perception number `perceptor_cycle` of a robot (0 = its first perception after its body
 // was built) carries a See. Measured in every fixture: the first perception has one, then every interval-th.

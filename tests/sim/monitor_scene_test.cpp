@@ -4,13 +4,13 @@
 // protocol::MonitorDecoder), and every message it writes is compared with the recorded one, byte for byte.
 #include "sim/monitor_scene.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "protocol/monitor_decoder.hpp"
 #include "shared_dir.hpp"
@@ -58,9 +58,8 @@ class Replay {
       const auto kind = ref_.apply(recording[i]);
       if (kind == MonitorDecoder::Kind::FullState) sync_robots();
       copy_predicates();
-      const std::string ours = scene_.next_message(recorded_ball(ref_), [&](std::size_t id, std::size_t body) {
-        return poses_.at(id).at(body);
-      });
+      const std::string ours = scene_.next_message(
+          recorded_ball(ref_), [&](std::size_t id, std::size_t body) { return poses_.at(id).at(body); });
       ++res.messages;
       if (ours == recording[i]) {
         ++res.identical;
@@ -70,8 +69,8 @@ class Replay {
           std::size_t at = 0;
           while (at < ours.size() && at < recording[i].size() && ours[at] == recording[i][at]) ++at;
           const std::size_t from = at > 60 ? at - 60 : 0;
-          std::printf("message %zu differs at byte %zu (sizes %zu / %zu):\n  ours: ...%s\n  rec:  ...%s\n", i, at,
-                      ours.size(), recording[i].size(), ours.substr(from, 140).c_str(),
+          std::printf("message %zu differs at byte %zu (sizes %zu / %zu):\n  ours: ...%s\n  rec:  ...%s\n", i,
+                      at, ours.size(), recording[i].size(), ours.substr(from, 140).c_str(),
                       recording[i].substr(from, 140).c_str());
         }
       }
@@ -96,7 +95,8 @@ class Replay {
     for (std::size_t n = 0; n < nodes.size(); ++n) {
       if (!nodes[n].load.empty() && nodes[n].load[0] == "models/soccerball.obj") {
         ball_top = nodes[n].parent;
-        while (nodes[static_cast<std::size_t>(ball_top)].parent >= 0) ball_top = nodes[static_cast<std::size_t>(ball_top)].parent;
+        while (nodes[static_cast<std::size_t>(ball_top)].parent >= 0)
+          ball_top = nodes[static_cast<std::size_t>(ball_top)].parent;
       }
     }
     std::vector<RecordedAgent> out;
@@ -177,13 +177,15 @@ class Replay {
         if (node.parent == agents[k].top) trfs.push_back(static_cast<int>(n));
         if (node.visible && node.materials.size() == 1 && node.materials[0] == "matSelect") {
           int top = node.parent;
-          while (ref_.nodes()[static_cast<std::size_t>(top)].parent >= 0) top = ref_.nodes()[static_cast<std::size_t>(top)].parent;
+          while (ref_.nodes()[static_cast<std::size_t>(top)].parent >= 0)
+            top = ref_.nodes()[static_cast<std::size_t>(top)].parent;
           if (top == agents[k].top) selected = id;
         }
       }
       std::vector<std::size_t> bodies;
       for (const auto& entry : data_.robot)
-        if (entry.types.empty() || std::find(entry.types.begin(), entry.types.end(), model.type) != entry.types.end())
+        if (entry.types.empty() ||
+            std::find(entry.types.begin(), entry.types.end(), model.type) != entry.types.end())
           bodies.push_back(model.body_by_name(entry.body));
       ASSERT_EQ(trfs.size(), bodies.size()) << "robot " << k;
       auto& p_of = poses_[id];
@@ -235,7 +237,8 @@ TEST(MonitorScene, EmptyFieldIsTheRecordedFullStateAndUpdates) {
   ASSERT_TRUE(ours.ball_position());
   EXPECT_NEAR(ours.ball_position()->x(), 1.5, 1e-6);
   EXPECT_NEAR(ours.ball_position()->y(), -0.25, 1e-6);
-  EXPECT_EQ(upd.size(), rec[2].size() + std::string(" (SLT 1 0 0 0 0 1 0 0 0 0 1 0 1.5 -0.25 0.0402764 1)").size() +
+  EXPECT_EQ(upd.size(), rec[2].size() +
+                            std::string(" (SLT 1 0 0 0 0 1 0 0 0 0 1 0 1.5 -0.25 0.0402764 1)").size() +
                             std::string("0.04").size() - 1);
 }
 
@@ -244,7 +247,8 @@ TEST(MonitorScene, OneNaoFullStateHasTheRecordedStructureAndPoses) {
   const auto rec = read_lines(file);
   ASSERT_GE(rec.size(), 15u);
   MonitorDecoder theirs;
-  for (int i = 0; i <= 14; ++i) theirs.apply(rec[static_cast<std::size_t>(i)]);  // 14: the Nao after init and beam
+  for (int i = 0; i <= 14; ++i)
+    theirs.apply(rec[static_cast<std::size_t>(i)]);  // 14: the Nao after init and beam
   ASSERT_EQ(theirs.agents().size(), 1u);
 
   const robot::RobotModel nao = robot::load_nao(0);
@@ -286,10 +290,13 @@ TEST(MonitorScene, OneNaoFullStateHasTheRecordedStructureAndPoses) {
   // The head body is where the model puts it: 0.155 above the torso centre, as in the recording.
   int head = -1;
   for (std::size_t i = 0; i < ours.nodes().size(); ++i)
-    if (!ours.nodes()[i].load.empty() && ours.nodes()[i].load[0] == "models/naohead.obj") head = static_cast<int>(i);
+    if (!ours.nodes()[i].load.empty() && ours.nodes()[i].load[0] == "models/naohead.obj")
+      head = static_cast<int>(i);
   ASSERT_GE(head, 0);
-  const int head_body = ours.nodes()[static_cast<std::size_t>(ours.nodes()[static_cast<std::size_t>(head)].parent)].parent;
-  EXPECT_LT((ours.world(head_body).block<3, 1>(0, 3) - theirs.world(head_body).block<3, 1>(0, 3)).norm(), 2e-3);
+  const int head_body =
+      ours.nodes()[static_cast<std::size_t>(ours.nodes()[static_cast<std::size_t>(head)].parent)].parent;
+  EXPECT_LT((ours.world(head_body).block<3, 1>(0, 3) - theirs.world(head_body).block<3, 1>(0, 3)).norm(),
+            2e-3);
   EXPECT_EQ(full.substr(0, full.find("(RSG")), rec[14].substr(0, rec[14].find("(RSG")));  // predicates, exact
 }
 

@@ -2,11 +2,11 @@
 // updates, read back with protocol::MonitorDecoder.
 #include "protocol/monitor_writer.hpp"
 
+#include <gtest/gtest.h>
+
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "protocol/monitor_decoder.hpp"
 
@@ -79,20 +79,22 @@ MonitorGameState game() {
 
 TEST(MonitorWriter, FullStateTextAsRcssserver3d) {
   MonitorWriter w;
-  const std::vector<MonitorSceneNode> scene = {trf(at(-10, 10, 10), {light()}), trf(at(-24.99, 0, 0), {box()}),
+  const std::vector<MonitorSceneNode> scene = {trf(at(-10, 10, 10), {light()}),
+                                               trf(at(-24.99, 0, 0), {box()}),
                                                trf(at(0, 0, 0.0402764), {ball_mesh()})};
   MonitorGameState g = game();
   g.team_left = "Test";
   const std::string s = w.full_state(g, scene);
-  EXPECT_EQ(s,
-            "((FieldLength 30)(BallRadius 0.042)(play_modes BeforeKickOff KickOff_Left PlayOn)(time 0)"
-            "(team_left Test)(half 1)(score_left 0)(score_right 0)(play_mode 0))(RSG 0 1)("
-            "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 -10 10 10 1)(nd Light (setDiffuse 1 1 1 1) (setAmbient 0.8 0.8 "
-            "0.8 1) (setSpecular 0.1 0.1 0.1 1)))"
-            "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 -24.99 0 0 1)(nd SMN (setVisible 1) (load StdUnitBox) (sSc 1 51 "
-            "1) (sMat matGrey)))"
-            "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0.0402764 1)(nd StaticMesh (setVisible 1) (load "
-            "models/soccerball.obj) (sSc 0.042 0.042 0.042)(resetMaterials soccerball_rcs-soccerball.png))))");
+  EXPECT_EQ(
+      s,
+      "((FieldLength 30)(BallRadius 0.042)(play_modes BeforeKickOff KickOff_Left PlayOn)(time 0)"
+      "(team_left Test)(half 1)(score_left 0)(score_right 0)(play_mode 0))(RSG 0 1)("
+      "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 -10 10 10 1)(nd Light (setDiffuse 1 1 1 1) (setAmbient 0.8 0.8 "
+      "0.8 1) (setSpecular 0.1 0.1 0.1 1)))"
+      "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 -24.99 0 0 1)(nd SMN (setVisible 1) (load StdUnitBox) (sSc 1 51 "
+      "1) (sMat matGrey)))"
+      "(nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0.0402764 1)(nd StaticMesh (setVisible 1) (load "
+      "models/soccerball.obj) (sSc 0.042 0.042 0.042)(resetMaterials soccerball_rcs-soccerball.png))))");
   EXPECT_EQ(w.node_count(), 6u);
 
   MonitorDecoder d;
@@ -120,7 +122,9 @@ TEST(MonitorWriter, UpdateCarriesOnlyWhatChanged) {
   EXPECT_EQ(w.update(g, scene), "((time 0.04))(RDS 0 1)((nd(nd))(nd(nd StaticMesh)))");
   scene[1].matrix[12] = 0.008;  // 0.008 from the sent 0, though only 0.004 from the previous call
   const std::string moved = w.update(g, scene);
-  EXPECT_EQ(moved, "((time 0.04))(RDS 0 1)((nd(nd))(nd (SLT 1 0 0 0 0 1 0 0 0 0 1 0 0.008 0 0.04 1)(nd StaticMesh)))");
+  EXPECT_EQ(
+      moved,
+      "((time 0.04))(RDS 0 1)((nd(nd))(nd (SLT 1 0 0 0 0 1 0 0 0 0 1 0 0.008 0 0.04 1)(nd StaticMesh)))");
   d.apply(moved);
   EXPECT_NEAR(d.ball_position()->x(), 0.008, 1e-12);
   scene[1].matrix[12] = 0.012;  // 0.004 from the last sent 0.008

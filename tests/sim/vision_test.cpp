@@ -3,8 +3,7 @@
 // session (monitor_msgs.txt) gives exactly.
 #include "sim/vision.hpp"
 
-#include "robot/model.hpp"
-#include "sim/world.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
@@ -12,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
+#include "robot/model.hpp"
 #include "sexp/number.hpp"
 #include "sexp/reader.hpp"
 #include "shared_dir.hpp"
+#include "sim/world.hpp"
 
 namespace kicklab::sim {
 namespace {
@@ -94,7 +93,9 @@ TEST(VisionGeometry, RotatedCameraAndConeEdges) {
   EXPECT_EQ(look_exact(level, at_theta(-59.9)).objects.size(), 1u);
   EXPECT_TRUE(look_exact(level, at_theta(-60.1)).objects.empty());
   // Vertical cone: +-60 degrees.
-  auto at_phi = [&](double deg) { return one_object({10 * std::cos(deg * kDeg), 0, 10 * std::sin(deg * kDeg)}); };
+  auto at_phi = [&](double deg) {
+    return one_object({10 * std::cos(deg * kDeg), 0, 10 * std::sin(deg * kDeg)});
+  };
   EXPECT_EQ(look_exact(level, at_phi(59.9)).objects.size(), 1u);
   EXPECT_TRUE(look_exact(level, at_phi(60.1)).objects.empty());
   EXPECT_EQ(look_exact(level, at_phi(-59.9)).objects.size(), 1u);
@@ -139,8 +140,8 @@ TEST(VisionGeometry, LineClippedAtOneEndAndBehind) {
 
   // Through VisionPerceptor::see, a line fully outside is omitted and a visible one reported.
   VisionScene scene;
-  scene.lines.push_back({{-3, -5, 0}, {3, -5, 0}});   // behind
-  scene.lines.push_back({{-1, 10, 0}, {1, 10, 0}});   // ahead
+  scene.lines.push_back({{-3, -5, 0}, {3, -5, 0}});  // behind
+  scene.lines.push_back({{-1, 10, 0}, {1, 10, 0}});  // ahead
   const auto see = look_exact(camera_at({0, 0, 1}), scene);
   ASSERT_EQ(see.lines.size(), 1u);
   EXPECT_NEAR(see.lines[0].a.theta_deg, std::atan2(1.0, 10.0) / kDeg, 1e-9);
@@ -150,14 +151,15 @@ TEST(VisionGeometry, LineClippedAtOneEndAndBehind) {
 TEST(VisionGeometry, PlayersWithOwnPartsAndOmissions) {
   VisionScene scene;
   // The observer: head at (0, 0, 0.5), arms ahead and below (seen), feet straight below (not seen).
-  scene.players.push_back({"Test", 1,
+  scene.players.push_back({"Test",
+                           1,
                            {{"head", {0, 0, 0.5}},
                             {"rlowerarm", {0.098, 0.14, 0.429}},
                             {"llowerarm", {-0.098, 0.14, 0.429}},
                             {"rfoot", {0.055, 0.025, 0.03}},
                             {"lfoot", {-0.055, 0.025, 0.03}}}});
   scene.players.push_back({"Opp", 3, {{"head", {0, -4, 0.5}}}});  // behind: omitted entirely
-  scene.players.push_back({"", 4, {{"head", {0, 4, 0.5}}}});     // no team yet: omitted
+  scene.players.push_back({"", 4, {{"head", {0, 4, 0.5}}}});      // no team yet: omitted
   scene.players.push_back({"Opp", 7, {{"head", {0, 6, 0.5}}, {"lfoot", {0, 6, 0.03}}}});
   const auto see = look_exact(camera_at({0, 0, 0.5}), scene);
   ASSERT_EQ(see.players.size(), 2u);
@@ -361,7 +363,8 @@ RecordedSee read_see(const std::string& msg) {
   EXPECT_FALSE(doc.parse(msg));
   for (const sexp::Value& item : doc.roots()) {
     if (item.head() == "time") r.now = *sexp::to_double(item.find("now")[1].atom());
-    if (item.head() == "HJ" && item.find("n")[1].atom() == "hj1") r.hj1 = *sexp::to_double(item.find("ax")[1].atom());
+    if (item.head() == "HJ" && item.find("n")[1].atom() == "hj1")
+      r.hj1 = *sexp::to_double(item.find("ax")[1].atom());
     if (item.head() != "See") continue;
     for (const sexp::Value& o : item) {
       if (!o.is_list()) continue;
@@ -388,10 +391,10 @@ std::vector<VisionPoint> rcss_flags() {
 }
 std::vector<LineSegment> rcss_lines() {
   std::vector<LineSegment> l = {
-      {{0, -10, 0}, {0, 10, 0}},       {{15, -10, 0}, {15, 10, 0}},     {{-15, -10, 0}, {-15, 10, 0}},
-      {{15, 10, 0}, {-15, 10, 0}},     {{15, -10, 0}, {-15, -10, 0}},   {{13.2, 3, 0}, {13.2, -3, 0}},
-      {{13.2, 3, 0}, {15, 3, 0}},      {{13.2, -3, 0}, {15, -3, 0}},    {{-13.2, 3, 0}, {-13.2, -3, 0}},
-      {{-13.2, 3, 0}, {-15, 3, 0}},    {{-13.2, -3, 0}, {-15, -3, 0}}};
+      {{0, -10, 0}, {0, 10, 0}},    {{15, -10, 0}, {15, 10, 0}},   {{-15, -10, 0}, {-15, 10, 0}},
+      {{15, 10, 0}, {-15, 10, 0}},  {{15, -10, 0}, {-15, -10, 0}}, {{13.2, 3, 0}, {13.2, -3, 0}},
+      {{13.2, 3, 0}, {15, 3, 0}},   {{13.2, -3, 0}, {15, -3, 0}},  {{-13.2, 3, 0}, {-13.2, -3, 0}},
+      {{-13.2, 3, 0}, {-15, 3, 0}}, {{-13.2, -3, 0}, {-15, -3, 0}}};
   for (int k = 0; k < 10; ++k) {
     const double a0 = k * 36 * kDeg, a1 = (k + 1) * 36 * kDeg;
     l.push_back({{2 * std::cos(a0), 2 * std::sin(a0), 0}, {2 * std::cos(a1), 2 * std::sin(a1), 0}});
@@ -442,7 +445,8 @@ TEST(VisionRecording, BeamedNaoSeesWhatRcssserver3dReported) {
 
     VisionScene scene;
     scene.objects = rcss_flags();
-    scene.objects.push_back({"B", mon.world(mon.nodes.at(mon.mesh("models/soccerball.obj")).parent).block<3, 1>(0, 3)});
+    scene.objects.push_back(
+        {"B", mon.world(mon.nodes.at(mon.mesh("models/soccerball.obj")).parent).block<3, 1>(0, 3)});
     VisionPlayer self{"Test", 1, {}};
     self.parts.push_back({"head", head.translation()});
     self.parts.push_back({"rlowerarm", mon.body("models/rlowerarm.obj", false).translation()});
@@ -462,15 +466,16 @@ TEST(VisionRecording, BeamedNaoSeesWhatRcssserver3dReported) {
       EXPECT_EQ(o.name, name) << "t=" << c.now;
       const double dd = r.distance - o.pol.distance, dt = r.theta_deg - o.pol.theta_deg,
                    dp = r.phi_deg - o.pol.phi_deg;
-      std::printf("t=%.2f %-3s dist %7.3f (rec %6.2f, diff %+.3f)  theta %+.3f  phi %+.3f\n", c.now, name.c_str(),
-                  o.pol.distance, r.distance, dd, dt, dp);
+      std::printf("t=%.2f %-3s dist %7.3f (rec %6.2f, diff %+.3f)  theta %+.3f  phi %+.3f\n", c.now,
+                  name.c_str(), o.pol.distance, r.distance, dd, dt, dp);
       if (name == "B") {  // the ball is still settling on the ground: a looser bound
         EXPECT_NEAR(dd, 0.0, 0.05) << "t=" << c.now;
         EXPECT_NEAR(dt, 0.0, 1.0) << "t=" << c.now;
         EXPECT_NEAR(dp, 0.0, 1.0) << "t=" << c.now;
         continue;
       }
-      // Noise: sigma 0.0965 % of ~20 m = 2 cm, 0.148 / 0.1225 deg, plus the 5 mm offset and 2-decimal rounding.
+      // Noise: sigma 0.0965 % of ~20 m = 2 cm, 0.148 / 0.1225 deg, plus the 5 mm offset and 2-decimal
+      // rounding.
       EXPECT_NEAR(dd, 0.0, 0.08) << name << " t=" << c.now;
       EXPECT_NEAR(dt, 0.0, 0.6) << name << " t=" << c.now;
       EXPECT_NEAR(dp, 0.0, 0.6) << name << " t=" << c.now;
@@ -506,7 +511,8 @@ TEST(VisionRecording, BeamedNaoSeesWhatRcssserver3dReported) {
       }
     }
   }
-  std::printf("worst flag/post differences: dist %.3f m, theta %.3f deg, phi %.3f deg\n", worst_d, worst_t, worst_p);
+  std::printf("worst flag/post differences: dist %.3f m, theta %.3f deg, phi %.3f deg\n", worst_d, worst_t,
+              worst_p);
   std::printf("worst line end differences: dist %.2f %%, theta %.3f deg, phi %.3f deg\n", 100 * worst_line_d,
               worst_line_t, worst_line_p);
 }
@@ -551,7 +557,8 @@ TEST(VisionWorld, AdapterSeesTheRecordedSceneFromAWorld) {
 
   const VisionPerceptor perceptor(spec.vision);  // exact: compare with the noisy recording
   std::mt19937_64 rng(3);
-  const protocol::See ours = perceptor.see(camera_pose(world, id), vision_scene(world, {{id, "Test", 1}}), rng);
+  const protocol::See ours =
+      perceptor.see(camera_pose(world, id), vision_scene(world, {{id, "Test", 1}}), rng);
   RecordedSee rec;
   for (const auto& line : agent) {
     rec = read_see(line);
