@@ -348,6 +348,26 @@ TEST(MonitorScene, RobotChangesForceFullStates) {
   EXPECT_THROW(scene.set_robot_team(9, protocol::Side::Left, 1), std::invalid_argument);
 }
 
+// Every robot type gets its meshes: types 0-3 the 23 bodies with their own naobody/upperarm/shank meshes,
+// type 4 also the two toes (25 bodies), as rcssserver3d's RSG files name them.
+TEST(MonitorScene, EveryRobotTypeHasItsMeshes) {
+  for (int type = 0; type <= 4; ++type) {
+    MonitorScene scene(default_monitor_scene_data());
+    const robot::RobotModel nao = robot::load_nao(type);
+    scene.add_robot(1, nao);
+    const auto pose = [](std::size_t, std::size_t) { return Eigen::Isometry3d::Identity(); };
+    const std::string full = scene.next_message(Eigen::Isometry3d::Identity(), pose);
+    const std::string t = std::to_string(type);
+    EXPECT_NE(full.find("models/naobody" + t + ".obj"), std::string::npos) << type;
+    EXPECT_NE(full.find("models/rupperarm" + t + ".obj"), std::string::npos) << type;
+    EXPECT_NE(full.find("models/lshank" + t + ".obj"), std::string::npos) << type;
+    // 36 top-level static nodes (2 lights, field, sky, 2 goals, 4 walls, 4 flags, 21 lines, the ball), then
+    // the robot
+    ASSERT_EQ(scene.scene().size(), 37u) << type;
+    EXPECT_EQ(scene.scene().back().children.size(), type == 4 ? 25u : 23u) << type;
+  }
+}
+
 // Through a World: the torso and ball the monitor shows are the World's.
 TEST(MonitorScene, WorldAdapterShowsWorldPoses) {
   World world(default_sim_spec(), 5);
