@@ -1,6 +1,6 @@
 #pragma once
-// The fixed boxes that collide with the default contact surface (spec section 5): the two goals' posts,
-// back walls and crossbars, and the four outer walls. The ground plane is separate.
+// The fixed boxes that collide with the default contact surface (spec section 5), from FieldSpec: both
+// goals' posts, back walls and crossbars, and the four outer walls. The ground plane is separate.
 #include <vector>
 
 #include <Eigen/Core>

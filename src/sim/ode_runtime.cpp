@@ -5,15 +5,22 @@
 #include <ode/ode.h>
 
 namespace kicklab::sim {
+namespace {
+
+// Owns this thread's ODE data: allocated on first use, released when the thread ends.
+struct ThreadOdeData {
+  ThreadOdeData() { dAllocateODEDataForThread(dAllocateMaskAll); }
+  ~ThreadOdeData() { dCleanupODEAllDataForThread(); }
+};
+
+}  // namespace
 
 void ensure_ode_for_this_thread() {
-  // ODE itself keeps process-wide state; these two flags only record that it was initialised.
+  // ODE itself keeps process-wide state; the once_flag only records that it was initialised.
   static std::once_flag init_once;
-  thread_local bool thread_ready = false;
-  if (thread_ready) return;
   std::call_once(init_once, [] { dInitODE2(0); });
-  dAllocateODEDataForThread(dAllocateMaskAll);
-  thread_ready = true;
+  thread_local ThreadOdeData data;
+  (void)data;
 }
 
 }  // namespace kicklab::sim

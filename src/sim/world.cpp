@@ -1,5 +1,5 @@
 // The physical world on ODE, set up and stepped as rcssserver3d 0.7.3 does (spec sections 1, 3, 4, 5):
-// drag before the step, collision, one dWorldStep of 20 ms (or QuickSteps in Fast mode), sensors after.
+// drag before the step, collision, one dWorldStep of 20 ms, sensors after (Fast mode: see timed_step).
 //
 // Collision is done pair by pair instead of through an ODE space: the scene is a handful of known kinds
 // (ground plane, a few static boxes, one ball, robots whose own parts never collide), so testing robot
@@ -164,7 +164,6 @@ struct World::Impl {
     dWorldSetERP(world, ph.world_erp);
     dWorldSetContactSurfaceLayer(world, ph.contact_surface_layer);
     dWorldSetAutoDisableFlag(world, ph.auto_disable ? 1 : 0);
-    if (ph.mode == PhysicsMode::Fast) dWorldSetQuickStepNumIterations(world, ph.fast_iterations);
     contact_group = dJointGroupCreate(0);
     contact_buffer.resize(static_cast<std::size_t>(std::max(1, ph.max_contacts)));
 
@@ -174,11 +173,6 @@ struct World::Impl {
     surfaces[static_cast<int>(PairKind::RobotRobot)] = mix_surfaces(spec.robot_surface, spec.robot_surface);
     surfaces[static_cast<int>(PairKind::BallGround)] = mix_surfaces(spec.ball.surface, spec.field.ground);
     surfaces[static_cast<int>(PairKind::BallObstacle)] = mix_surfaces(spec.ball.surface, spec.field.obstacles);
-    // QuickStep bounds friction by mu * (normal impulse of the current iteration); with mu = infinity and a
-    // zero impulse that is inf * 0 = NaN and the world blows up. A finite mu far beyond any real force ratio
-    // behaves the same.
-    if (ph.mode == PhysicsMode::Fast)
-      for (dSurfaceParameters& sp : surfaces) sp.mu = 1e9;
 
     ground = dCreatePlane(nullptr, 0, 0, 1, 0);
     for (const ObstacleBox& b : field_obstacle_boxes(spec.field)) {
@@ -352,10 +346,8 @@ struct World::Impl {
     events.push_back(e);
   }
 
-  // One collision pass. record = keep sensor feedback and events (the last sub-step of a cycle).
+  // One collision pass. record = keep sensor feedback and events (false would serve sub-steps).
   void collide_all(bool record) {
-    const int max_contacts = static_cast<int>(contact_buffer.size());
-    (void)max_contacts;
     const bool ball_awake = body_awake(ball_body);
     const Aabb ball_box = geom_aabb(ball_geom);
 
@@ -444,12 +436,16 @@ struct World::Impl {
     }
   }
 
+  // Both modes use dWorldStep. Measured for PhysicsMode::Fast (one Nao standing, 2026-12): dWorldQuickStep
+  // cannot hold a Nao up. The mass-only parts (r = 0.01 spheres, inertia ~1e-6 kg m^2) against 10 N m motors
+  // make its SOR iteration diverge (NaN at 20-100 iterations, 1-4 sub-steps, any mu/CFM/slip); with their
+  // inertia inflated it no longer blows up, but the robot still sags at 1000 iterations (0.364 m instead of
+  // 0.384) while already 15x slower than dWorldStep. dWorldStep costs ~0.27 ms per Nao, 90% of it ODE's
+  // LCP (dSolveLCP); fewer contacts per pair (-0..30%) or unbounded motors (+23%) do not buy a mode worth
+  // having. So Fast is Exact until a better solver exists; fast_iterations / fast_substeps are unused.
   void timed_step(double dt) {
     const auto t0 = std::chrono::steady_clock::now();
-    if (spec.physics.mode == PhysicsMode::Fast)
-      dWorldQuickStep(world, dt);
-    else
-      dWorldStep(world, dt);
+    dWorldStep(world, dt);
     ode_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
@@ -502,16 +498,9 @@ struct World::Impl {
     sensor_contacts.clear();
     feedback.clear();
     sample_accelerometers();
-    const bool fast = spec.physics.mode == PhysicsMode::Fast;
-    const int substeps = fast ? std::max(1, spec.physics.fast_substeps) : 1;
-    const double dt = spec.physics.cycle / substeps;
-    for (int s = 0; s < substeps; ++s) {
-      const bool last = s + 1 == substeps;
-      apply_drag();
-      collide_all(last);
-      timed_step(dt);
-      if (!last) dJointGroupEmpty(contact_group);
-    }
+    apply_drag();
+    collide_all(true);
+    timed_step(spec.physics.cycle);
     read_sensors();
     dJointGroupEmpty(contact_group);
     time += spec.physics.cycle;

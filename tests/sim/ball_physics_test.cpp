@@ -79,7 +79,7 @@ TEST_P(BallPhysics, DropFromOneMetreBouncesLikeRcssserver3d) {
   for (std::size_t i = 0; i < 3; ++i) {
     std::printf("apex %zu: rcssserver3d %.4f at %.2f s, kicklab %.4f at %.2f s\n", i, rec_apex[i].z, rec_apex[i].t,
                 sim_apex[i].z, sim_apex[i].t);
-    EXPECT_NEAR(sim_apex[i].z, rec_apex[i].z, 0.1 * rec_apex[i].z) << "apex " << i;
+    EXPECT_NEAR(sim_apex[i].z, rec_apex[i].z, 0.02 * rec_apex[i].z) << "apex " << i;
     EXPECT_NEAR(sim_apex[i].t, rec_apex[i].t, 0.041) << "apex " << i;
   }
   // The first impact dips into the soft contact.
@@ -89,7 +89,7 @@ TEST_P(BallPhysics, DropFromOneMetreBouncesLikeRcssserver3d) {
     sim_dip = std::min(sim_dip, at(sim, ts[i]).z);
   }
   std::printf("first dip: rcssserver3d %.4f, kicklab %.4f\n", rec_dip, sim_dip);
-  EXPECT_NEAR(sim_dip, rec_dip, 0.003);
+  EXPECT_NEAR(sim_dip, rec_dip, 0.001);
   // Rest height, and when the ball stays within 1e-5 of it.
   const double rec_rest = rec.back().z, sim_rest = sim.back().z;
   auto settle = [&](auto z_at) {
@@ -102,8 +102,8 @@ TEST_P(BallPhysics, DropFromOneMetreBouncesLikeRcssserver3d) {
   const double sim_settle = settle([&](std::size_t i) { return at(sim, ts[i]).z; });
   std::printf("rest: rcssserver3d %.6f from %.2f s, kicklab %.6f from %.2f s\n", rec_rest, rec_settle, sim_rest,
               sim_settle);
-  EXPECT_NEAR(sim_rest, rec_rest, 1e-4);
-  EXPECT_NEAR(sim_settle, rec_settle, 0.3);
+  EXPECT_NEAR(sim_rest, rec_rest, 1e-5);
+  EXPECT_NEAR(sim_settle, rec_settle, 0.1);
 }
 
 void check_roll(PhysicsMode mode, const char* fixture, double v0) {
@@ -117,7 +117,7 @@ void check_roll(PhysicsMode mode, const char* fixture, double v0) {
   const double rec_dist = rec.back().x - x0, sim_dist = sim.back().x - x0;
   std::printf("v0 %.1f: distance to rest rcssserver3d %.4f m, kicklab %.4f m (%.2f %%)\n", v0, rec_dist, sim_dist,
               100.0 * (sim_dist - rec_dist) / rec_dist);
-  EXPECT_NEAR(sim_dist, rec_dist, 0.03 * rec_dist);
+  EXPECT_NEAR(sim_dist, rec_dist, 0.01 * rec_dist);
   // Speeds from the monitor positions (central difference over 0.08 s), against the same for kicklab.
   auto rec_speed = [&](double t) {
     for (std::size_t i = 1; i + 1 < rec.size(); ++i)
@@ -129,7 +129,7 @@ void check_roll(PhysicsMode mode, const char* fixture, double v0) {
     const double rs = rec_speed(tt);
     const double ss = (at(sim, tt + 0.04).x - at(sim, tt - 0.04).x) / 0.08;
     std::printf("  speed at %.2f s: rcssserver3d %.3f, kicklab %.3f m/s\n", tt, rs, ss);
-    EXPECT_NEAR(ss, rs, 0.1 * rs) << "at " << tt;
+    EXPECT_NEAR(ss, rs, 0.02 * rs) << "at " << tt;
   }
   EXPECT_NEAR(sim.back().z, rec.back().z, 1e-4);
 }

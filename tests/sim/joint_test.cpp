@@ -30,7 +30,7 @@ TEST_P(Joints, ReplayOfJointsTxtFollowsTheRecording) {
   const std::size_t hj2 = m.joint_by_perceptor("hj2");
   ASSERT_NE(hj2, robot::RobotModel::npos);
 
-  double worst = 0, rec_zmin = 1, sim_zmin = 1, worst_z = 0;
+  double worst = 0, rec_zmin = 1, sim_zmin = 1, worst_z = 0, rec_last_z = 0;
   std::string worst_at;
   double rec_hj2_max = -1e9, sim_hj2_max = -1e9;
   for (std::size_t k = 0; k < rec.size(); ++k) {
@@ -54,6 +54,7 @@ TEST_P(Joints, ReplayOfJointsTxtFollowsTheRecording) {
       }
     }
     if (rec[k].has("torso_z")) {
+      rec_last_z = rec[k].at("torso_z");
       rec_zmin = std::min(rec_zmin, rec[k].at("torso_z"));
       worst_z = std::max(worst_z, std::abs(run.torso_z() - rec[k].at("torso_z")));
     }
@@ -68,13 +69,13 @@ TEST_P(Joints, ReplayOfJointsTxtFollowsTheRecording) {
               worst_z, rec_zmin, sim_zmin, run.torso_z(), run.tilt_deg());
   std::printf("hj2: max rcssserver3d %.2f kicklab %.2f; final %.2f / %.2f deg\n", rec_hj2_max, sim_hj2_max,
               rec_hj2_end, sim_hj2_end);
-  EXPECT_LT(worst, 0.3);
-  EXPECT_LT(worst_z, 0.002);
-  EXPECT_NEAR(sim_zmin, rec_zmin, 0.002);
-  EXPECT_NEAR(run.torso_z(), rec.back().at("torso_z") > 0 ? 0.383873 : 0.383873, 0.001);
+  EXPECT_LT(worst, 0.05);
+  EXPECT_LT(worst_z, 2e-4);
+  EXPECT_NEAR(sim_zmin, rec_zmin, 2e-4);
+  EXPECT_NEAR(run.torso_z(), rec_last_z, 1e-4);
   EXPECT_LT(run.tilt_deg(), 0.5);
-  EXPECT_NEAR(sim_hj2_max, rec_hj2_max, 0.3);
-  EXPECT_NEAR(sim_hj2_end, rec_hj2_end, 0.5);
+  EXPECT_NEAR(sim_hj2_max, rec_hj2_max, 0.1);
+  EXPECT_NEAR(sim_hj2_end, rec_hj2_end, 0.1);
 }
 
 TEST_P(Joints, VelocityCommandMovesAtThatRateAndIsIgnoredOutsideTheStops) {

@@ -40,16 +40,16 @@ TEST_P(Stand, Type0StandsTenSecondsAtRecordedHeight) {
               s.accel.z(), last.at("rf_fz"), s.forces[0].force.z(), last.at("lf_fz"), s.forces[1].force.z());
   std::printf("FRP rf c = (%.4f %.4f %.4f), recorded (%.2f %.2f %.2f)\n", s.forces[0].center.x(),
               s.forces[0].center.y(), s.forces[0].center.z(), last.at("rf_cx"), last.at("rf_cy"), last.at("rf_cz"));
-  EXPECT_NEAR(run.torso_z(), rec_z, 0.001);
-  EXPECT_NEAR(zmin, rec_z, 0.002);
-  EXPECT_NEAR(zmax, rec_z, 0.002);
+  EXPECT_NEAR(run.torso_z(), rec_z, 1e-4);
+  EXPECT_NEAR(zmin, rec_z, 2e-4);
+  EXPECT_NEAR(zmax, rec_z, 2e-4);
   EXPECT_LT(tilt_max, 0.5);
   EXPECT_NEAR(s.accel.z(), last.at("acc_z"), 0.05);
   EXPECT_NEAR(s.accel.head<2>().norm(), 0.0, 0.05);
   ASSERT_TRUE(s.forces[0].touching);
   ASSERT_TRUE(s.forces[1].touching);
-  EXPECT_NEAR(s.forces[0].force.z(), last.at("rf_fz"), 0.5);
-  EXPECT_NEAR(s.forces[1].force.z(), last.at("lf_fz"), 0.5);
+  EXPECT_NEAR(s.forces[0].force.z(), last.at("rf_fz"), 0.05);
+  EXPECT_NEAR(s.forces[1].force.z(), last.at("lf_fz"), 0.05);
   EXPECT_NEAR(s.forces[0].center.z(), last.at("rf_cz"), 0.006);
   EXPECT_NEAR(s.forces[0].center.y(), last.at("rf_cy"), 0.006);
   const Eigen::Vector3d p = run.world.torso_pose(run.id).translation();

@@ -94,14 +94,14 @@ TEST_P(Types, SceneInitBeamAndStandingMatchRcssserver3d) {
 
   const double z = world.torso_pose(id).translation().z();
   std::printf("  standing z rcssserver3d %.6f kicklab %.6f\n", kStandingZ[type], z);
-  EXPECT_NEAR(z, kStandingZ[type], 0.0005);
+  EXPECT_NEAR(z, kStandingZ[type], 2e-5);
   for (std::size_t s = 0; s < model.force_sensors.size(); ++s) {
     const double rz = frp_z(rec.text.back(), model.force_sensors[s].name);
     const ForceReading& f = world.sensors(id).forces[s];
     std::printf("  FRP %s f_z rcssserver3d %.2f kicklab %.3f\n", model.force_sensors[s].name.c_str(), rz,
                 f.force.z());
     ASSERT_TRUE(f.touching);
-    EXPECT_NEAR(f.force.z(), rz, 0.3);
+    EXPECT_NEAR(f.force.z(), rz, 0.05);
   }
 }
 

@@ -141,3 +141,39 @@ TEST(WorldBehaviour, OdeSecondsCountsTimeInsideTheStep) {
 
 }  // namespace
 }  // namespace kicklab::sim
+
+namespace kicklab::sim {
+namespace {
+
+// The goals are solid: a ball shot into the left post from the field bounces back; one shot into the goal
+// mouth stops at the back wall behind the goal line.
+TEST(WorldBehaviour, BallBouncesOffGoalPostAndBackWall) {
+  World world(default_sim_spec(), 1);
+  const FieldSpec& f = world.spec().field;
+  ASSERT_FALSE(f.goal.colliders.empty());
+  const double post_y = f.goal_width / 2 + 0.02;
+  world.set_ball_position({-13.0, post_y, 0.3});
+  world.set_ball_velocity({-6.0, 0.0, 0.0});
+  double min_x = 0;
+  for (int k = 0; k < 50; ++k) {
+    world.step();
+    min_x = std::min(min_x, world.ball_position().x());
+  }
+  std::printf("ball at the post: min x %.3f, then vx %.2f\n", min_x, world.ball_velocity().x());
+  EXPECT_GT(min_x, -f.length / 2 - 0.05);  // stopped at the post's front face (x = -15)
+  EXPECT_GT(world.ball_position().x(), min_x + 0.1);  // and came back
+
+  world.set_ball_position({-13.0, 0.0, 0.042});
+  world.set_ball_velocity({-6.0, 0.0, 0.0});
+  min_x = 0;
+  for (int k = 0; k < 100; ++k) {
+    world.step();
+    min_x = std::min(min_x, world.ball_position().x());
+  }
+  std::printf("ball into the goal: min x %.3f\n", min_x);
+  EXPECT_LT(min_x, -f.length / 2 - 0.1);                       // crossed the line
+  EXPECT_GT(min_x, -f.length / 2 - f.goal_depth + 0.02 - 0.01);  // but not through the back wall
+}
+
+}  // namespace
+}  // namespace kicklab::sim
