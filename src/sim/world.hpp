@@ -52,6 +52,10 @@ class World {
 
   // Robots. A new robot is built upright with every joint at 0 and its torso at torso_position, facing
   // yaw (rad about world z; 0 = the robot's forward axis +y along world +y, as rcssserver3d's RSG builds it).
+  // Its accelerometer reads 0 after the first step (no previous velocity yet). rcssserver3d builds the robot
+  // (at (0, -1, 1.5)) one cycle before the agent's first percept; reproducing types.txt's ACC 0.00 0.01
+  // 29.42 0.00 9.81 needs that step, then init = place_robot(BeforeAccelSample), beam = AfterAccelSample
+  // (tests/sim/types_test.cpp does exactly this).
   RobotId add_robot(const robot::RobotModel& model, const Eigen::Vector3d& torso_position, double yaw = 0.0);
   void remove_robot(RobotId id);
   bool has_robot(RobotId id) const;
@@ -84,7 +88,7 @@ class World {
   const RobotSensors& sensors(RobotId id) const;  // as of the last step
 
   // Ball.
-  void set_ball_position(const Eigen::Vector3d& p);  // wakes it; velocities unchanged
+  void set_ball_position(const Eigen::Vector3d& p);  // wakes it; velocities unchanged (trainer ball pos)
   void set_ball_velocity(const Eigen::Vector3d& v);  // also zeroes the angular velocity; does not wake it
   void set_ball_angular_velocity(const Eigen::Vector3d& w);
   Eigen::Vector3d ball_angular_velocity() const;
@@ -93,7 +97,9 @@ class World {
   Eigen::Vector3d ball_velocity() const;
   Eigen::Isometry3d ball_pose() const;
 
-  // One cycle: drag, collision, the ODE step(s) of the physics mode, then sensor update.
+  // One cycle: accelerometer sample, drag, collision, dWorldStep, then the other sensors. PhysicsMode::Fast
+  // currently steps exactly like Exact: dWorldQuickStep was measured unable to keep a Nao standing at any
+  // useful iteration count (see timed_step in world.cpp).
   void step();
   const std::vector<ContactEvent>& contacts() const;  // of the last step
 

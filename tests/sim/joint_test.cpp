@@ -31,6 +31,7 @@ TEST_P(Joints, ReplayOfJointsTxtFollowsTheRecording) {
   ASSERT_NE(hj2, robot::RobotModel::npos);
 
   double worst = 0, rec_zmin = 1, sim_zmin = 1, worst_z = 0, rec_last_z = 0;
+  double worst_gyr = 0, worst_acc = 0, max_gyr = 0;
   std::string worst_at;
   double rec_hj2_max = -1e9, sim_hj2_max = -1e9;
   for (std::size_t k = 0; k < rec.size(); ++k) {
@@ -53,6 +54,14 @@ TEST_P(Joints, ReplayOfJointsTxtFollowsTheRecording) {
         worst_at = m.joints[j].perceptor + " line " + std::to_string(k);
       }
     }
+    // Gyro (deg/s) and accelerometer (m/s^2) in the torso frame, as printed with 2 decimals; from line 20 on
+    // (the recording's robot fell from a beam, this one is built in place: their landings differ).
+    for (int a = 0; a < 3 && k >= 20; ++a) {
+      const char* axis[] = {"x", "y", "z"};
+      worst_gyr = std::max(worst_gyr, std::abs(s.gyro[a] * kDeg - rec[k].at(std::string("gyr_") + axis[a])));
+      worst_acc = std::max(worst_acc, std::abs(s.accel[a] - rec[k].at(std::string("acc_") + axis[a])));
+      max_gyr = std::max(max_gyr, std::abs(rec[k].at(std::string("gyr_") + axis[a])));
+    }
     if (rec[k].has("torso_z")) {
       rec_last_z = rec[k].at("torso_z");
       rec_zmin = std::min(rec_zmin, rec[k].at("torso_z"));
@@ -69,7 +78,11 @@ TEST_P(Joints, ReplayOfJointsTxtFollowsTheRecording) {
               worst_z, rec_zmin, sim_zmin, run.torso_z(), run.tilt_deg());
   std::printf("hj2: max rcssserver3d %.2f kicklab %.2f; final %.2f / %.2f deg\n", rec_hj2_max, sim_hj2_max,
               rec_hj2_end, sim_hj2_end);
+  std::printf("GYR worst difference %.3f deg/s (largest recorded %.2f), ACC worst difference %.3f m/s^2\n",
+              worst_gyr, max_gyr, worst_acc);
   EXPECT_LT(worst, 0.05);
+  EXPECT_LT(worst_gyr, 0.1);
+  EXPECT_LT(worst_acc, 0.1);
   EXPECT_LT(worst_z, 2e-4);
   EXPECT_NEAR(sim_zmin, rec_zmin, 2e-4);
   EXPECT_NEAR(run.torso_z(), rec_last_z, 1e-4);
