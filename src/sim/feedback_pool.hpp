@@ -2,12 +2,12 @@
 // Stable storage for ODE contact-joint feedback. ODE writes each contact joint's forces into a
 // dJointFeedback we own, through a pointer held until the step ends, so the storage must never move.
 // Chunks are kept across steps: after warm-up a step allocates nothing.
+#include <ode/ode.h>
+
 #include <array>
 #include <cstddef>
 #include <memory>
 #include <vector>
-
-#include <ode/ode.h>
 
 namespace kicklab::sim {
 

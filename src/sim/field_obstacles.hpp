@@ -1,9 +1,8 @@
 #pragma once
 // The fixed boxes that collide with the default contact surface (spec section 5), from FieldSpec: both
 // goals' posts, back walls and crossbars, and the four outer walls. The ground plane is separate.
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "sim/spec.hpp"
 

@@ -1,8 +1,8 @@
 #include "sim/ode_runtime.hpp"
 
-#include <mutex>
-
 #include <ode/ode.h>
+
+#include <mutex>
 
 namespace kicklab::sim {
 namespace {

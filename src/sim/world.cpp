@@ -7,13 +7,13 @@
 // keeps the step free of allocation.
 #include "sim/world.hpp"
 
+#include <ode/ode.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include <ode/ode.h>
 
 #include "sim/contact_surface_mix.hpp"
 #include "sim/feedback_pool.hpp"
@@ -168,11 +168,13 @@ struct World::Impl {
     contact_buffer.resize(static_cast<std::size_t>(std::max(1, ph.max_contacts)));
 
     surfaces[static_cast<int>(PairKind::RobotGround)] = mix_surfaces(spec.robot_surface, spec.field.ground);
-    surfaces[static_cast<int>(PairKind::RobotObstacle)] = mix_surfaces(spec.robot_surface, spec.field.obstacles);
+    surfaces[static_cast<int>(PairKind::RobotObstacle)] =
+        mix_surfaces(spec.robot_surface, spec.field.obstacles);
     surfaces[static_cast<int>(PairKind::RobotBall)] = mix_surfaces(spec.robot_surface, spec.ball.surface);
     surfaces[static_cast<int>(PairKind::RobotRobot)] = mix_surfaces(spec.robot_surface, spec.robot_surface);
     surfaces[static_cast<int>(PairKind::BallGround)] = mix_surfaces(spec.ball.surface, spec.field.ground);
-    surfaces[static_cast<int>(PairKind::BallObstacle)] = mix_surfaces(spec.ball.surface, spec.field.obstacles);
+    surfaces[static_cast<int>(PairKind::BallObstacle)] =
+        mix_surfaces(spec.ball.surface, spec.field.obstacles);
 
     ground = dCreatePlane(nullptr, 0, 0, 1, 0);
     for (const ObstacleBox& b : field_obstacle_boxes(spec.field)) {
@@ -316,8 +318,8 @@ struct World::Impl {
   // Collides two geoms and creates up to max_contacts contact joints. c1 / c2 carry the robot side(s).
   int collide(dGeomID g1, dBodyID b1, Robot* r1, const Collider* c1, dGeomID g2, dBodyID b2, Robot* r2,
               const Collider* c2, PairKind kind, bool record) {
-    const int n = dCollide(g1, g2, static_cast<int>(contact_buffer.size()), &contact_buffer[0].geom,
-                           sizeof(dContact));
+    const int n =
+        dCollide(g1, g2, static_cast<int>(contact_buffer.size()), &contact_buffer[0].geom, sizeof(dContact));
     for (int i = 0; i < n; ++i) {
       dContact& c = contact_buffer[static_cast<std::size_t>(i)];
       c.surface = surfaces[static_cast<int>(kind)];
@@ -354,8 +356,8 @@ struct World::Impl {
     // Ball against the ground and the static boxes.
     if (ball_awake) {
       if (ball_box.v[4] <= 0.0)
-        collide(ball_geom, ball_body, nullptr, nullptr, ground, nullptr, nullptr, nullptr, PairKind::BallGround,
-                record);
+        collide(ball_geom, ball_body, nullptr, nullptr, ground, nullptr, nullptr, nullptr,
+                PairKind::BallGround, record);
       for (std::size_t o = 0; o < obstacles.size(); ++o)
         if (ball_box.overlaps(obstacle_aabbs[o]))
           collide(ball_geom, ball_body, nullptr, nullptr, obstacles[o], nullptr, nullptr, nullptr,
@@ -400,8 +402,8 @@ struct World::Impl {
           if (!r.aabb.overlaps(obstacle_aabbs[o])) continue;
           for (Collider& c : r.colliders) {
             if (!c.aabb.overlaps(obstacle_aabbs[o])) continue;
-            if (collide(c.geom, c.body_id, &r, &c, obstacles[o], nullptr, nullptr, nullptr, PairKind::RobotObstacle,
-                        record) > 0 &&
+            if (collide(c.geom, c.body_id, &r, &c, obstacles[o], nullptr, nullptr, nullptr,
+                        PairKind::RobotObstacle, record) > 0 &&
                 record)
               robot_event(r, c, ContactEvent::Other::Obstacle);
           }
@@ -425,7 +427,8 @@ struct World::Impl {
           if (!c.aabb.overlaps(q.aabb)) continue;
           for (Collider& d : q.colliders) {
             if (!c.aabb.overlaps(d.aabb)) continue;
-            if (collide(c.geom, c.body_id, &r, &c, d.geom, d.body_id, &q, &d, PairKind::RobotRobot, record) > 0 &&
+            if (collide(c.geom, c.body_id, &r, &c, d.geom, d.body_id, &q, &d, PairKind::RobotRobot, record) >
+                    0 &&
                 record) {
               robot_event(r, c, ContactEvent::Other::Robot, q.id);
               robot_event(q, d, ContactEvent::Other::Robot, r.id);
@@ -455,7 +458,8 @@ struct World::Impl {
       dBodyID torso = r.bodies[0];
       const Mat3 rot = to_mat(dBodyGetRotation(torso));
       r.sensors.gyro = rot.transpose() * to_vec(dBodyGetAngularVel(torso));
-      for (std::size_t j = 0; j < r.joints.size(); ++j) r.sensors.joint_angles[j] = dJointGetHingeAngle(r.joints[j]);
+      for (std::size_t j = 0; j < r.joints.size(); ++j)
+        r.sensors.joint_angles[j] = dJointGetHingeAngle(r.joints[j]);
       std::fill(r.force_sum.begin(), r.force_sum.end(), Vec3::Zero());
       std::fill(r.centre_sum.begin(), r.centre_sum.end(), Vec3::Zero());
       std::fill(r.force_weight.begin(), r.force_weight.end(), 0.0);
@@ -546,7 +550,8 @@ RobotId World::add_robot(const robot::RobotModel& model, const Eigen::Vector3d& 
 void World::remove_robot(RobotId id) {
   auto& v = impl_->robots;
   auto it = std::find_if(v.begin(), v.end(), [id](const auto& r) { return r->id == id; });
-  if (it == v.end()) throw std::out_of_range("sim::World::remove_robot: no robot with id " + std::to_string(id));
+  if (it == v.end())
+    throw std::out_of_range("sim::World::remove_robot: no robot with id " + std::to_string(id));
   dJointGroupEmpty(impl_->contact_group);  // contact joints of the last step may still point at its bodies
   Impl::destroy_robot_bodies(**it);
   v.erase(it);

@@ -2,14 +2,13 @@
 // The physical world: ODE bodies for the field, goals, ball and robots, stepped one 20 ms cycle at a time.
 // It knows nothing of teams, play modes or the network: the server and the referee drive it. Robot models
 // come from robot::RobotModel (immutable); this class holds only state.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "robot/model.hpp"
 #include "sim/spec.hpp"
@@ -85,7 +84,7 @@ class World {
   Eigen::Vector3d torso_velocity(RobotId id) const;
   bool robot_enabled(RobotId id) const;  // false while every body of it is auto-disabled (asleep)
   double joint_angle(RobotId id, std::size_t joint) const;  // rad, now (not as of the last step)
-  const RobotSensors& sensors(RobotId id) const;  // as of the last step
+  const RobotSensors& sensors(RobotId id) const;            // as of the last step
 
   // Ball.
   void set_ball_position(const Eigen::Vector3d& p);  // wakes it; velocities unchanged (trainer ball pos)

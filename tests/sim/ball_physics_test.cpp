@@ -1,11 +1,11 @@
 // The ball against rcssserver3d's recordings: a drop from 1 m (bounces of the soft contact, rest height) and
 // rolls at 5 and 2 m/s (mu = infinity, drag decay, distance to rest). Run in both physics modes: Fast mode
 // must stay within the same tolerances.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "physics_fixture.hpp"
 #include "shared_dir.hpp"
@@ -22,7 +22,8 @@ struct Sample {
 };
 
 // Applies the trainer's (ball (pos p)(vel v)) and records the state after each step (t = k * cycle).
-std::vector<Sample> run_ball(PhysicsMode mode, const Eigen::Vector3d& p, const Eigen::Vector3d& v, double seconds) {
+std::vector<Sample> run_ball(PhysicsMode mode, const Eigen::Vector3d& p, const Eigen::Vector3d& v,
+                             double seconds) {
   SimSpec spec = default_sim_spec();
   spec.physics.mode = mode;
   World world(spec, 1);
@@ -77,8 +78,8 @@ TEST_P(BallPhysics, DropFromOneMetreBouncesLikeRcssserver3d) {
   ASSERT_GE(rec_apex.size(), 3u);
   ASSERT_GE(sim_apex.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
-    std::printf("apex %zu: rcssserver3d %.4f at %.2f s, kicklab %.4f at %.2f s\n", i, rec_apex[i].z, rec_apex[i].t,
-                sim_apex[i].z, sim_apex[i].t);
+    std::printf("apex %zu: rcssserver3d %.4f at %.2f s, kicklab %.4f at %.2f s\n", i, rec_apex[i].z,
+                rec_apex[i].t, sim_apex[i].z, sim_apex[i].t);
     EXPECT_NEAR(sim_apex[i].z, rec_apex[i].z, 0.02 * rec_apex[i].z) << "apex " << i;
     EXPECT_NEAR(sim_apex[i].t, rec_apex[i].t, 0.041) << "apex " << i;
   }
@@ -100,8 +101,8 @@ TEST_P(BallPhysics, DropFromOneMetreBouncesLikeRcssserver3d) {
   };
   const double rec_settle = settle([&](std::size_t i) { return rec[i].z; });
   const double sim_settle = settle([&](std::size_t i) { return at(sim, ts[i]).z; });
-  std::printf("rest: rcssserver3d %.6f from %.2f s, kicklab %.6f from %.2f s\n", rec_rest, rec_settle, sim_rest,
-              sim_settle);
+  std::printf("rest: rcssserver3d %.6f from %.2f s, kicklab %.6f from %.2f s\n", rec_rest, rec_settle,
+              sim_rest, sim_settle);
   EXPECT_NEAR(sim_rest, rec_rest, 1e-5);
   EXPECT_NEAR(sim_settle, rec_settle, 0.1);
 }
@@ -115,13 +116,14 @@ void check_roll(PhysicsMode mode, const char* fixture, double v0) {
   const double x0 = -10.0;
   const auto sim = run_ball(mode, {x0, 0, 0.042}, {v0, 0, 0}, rec.back().t_rel);
   const double rec_dist = rec.back().x - x0, sim_dist = sim.back().x - x0;
-  std::printf("v0 %.1f: distance to rest rcssserver3d %.4f m, kicklab %.4f m (%.2f %%)\n", v0, rec_dist, sim_dist,
-              100.0 * (sim_dist - rec_dist) / rec_dist);
+  std::printf("v0 %.1f: distance to rest rcssserver3d %.4f m, kicklab %.4f m (%.2f %%)\n", v0, rec_dist,
+              sim_dist, 100.0 * (sim_dist - rec_dist) / rec_dist);
   EXPECT_NEAR(sim_dist, rec_dist, 0.01 * rec_dist);
   // Speeds from the monitor positions (central difference over 0.08 s), against the same for kicklab.
   auto rec_speed = [&](double t) {
     for (std::size_t i = 1; i + 1 < rec.size(); ++i)
-      if (std::abs(rec[i].t_rel - t) < 1e-6) return (rec[i + 1].x - rec[i - 1].x) / (rec[i + 1].t_rel - rec[i - 1].t_rel);
+      if (std::abs(rec[i].t_rel - t) < 1e-6)
+        return (rec[i + 1].x - rec[i - 1].x) / (rec[i + 1].t_rel - rec[i - 1].t_rel);
     return std::nan("");
   };
   for (double t : {0.5, 1.0, 2.0}) {
@@ -143,7 +145,9 @@ TEST_P(BallPhysics, RollAtTwoMetresPerSecondStopsWhereRcssserver3dDoes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, BallPhysics, ::testing::Values(PhysicsMode::Exact, PhysicsMode::Fast),
-                         [](const auto& info) { return info.param == PhysicsMode::Exact ? "Exact" : "Fast"; });
+                         [](const auto& info) {
+                           return info.param == PhysicsMode::Exact ? "Exact" : "Fast";
+                         });
 
 }  // namespace
 }  // namespace kicklab::sim

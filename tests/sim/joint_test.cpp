@@ -1,12 +1,12 @@
 // Hinge effectors against rcssserver3d's joints.txt: the whole open-loop programme (squat, arm swings,
 // head yaw, head pitch into its stop) replayed command by command with the recording's one-cycle pipeline.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <numbers>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "nao_run.hpp"
 #include "physics_fixture.hpp"
@@ -74,8 +74,9 @@ TEST_P(Joints, ReplayOfJointsTxtFollowsTheRecording) {
   const double rec_hj2_end = rec.back().at("hj2");
   const double sim_hj2_end = run.world.sensors(run.id).joint_angles[hj2] * kDeg;
   std::printf("worst joint angle difference %.3f deg (%s)\n", worst, worst_at.c_str());
-  std::printf("torso z: worst difference %.5f m; min rcssserver3d %.5f kicklab %.5f; final %.6f, tilt %.3f deg\n",
-              worst_z, rec_zmin, sim_zmin, run.torso_z(), run.tilt_deg());
+  std::printf(
+      "torso z: worst difference %.5f m; min rcssserver3d %.5f kicklab %.5f; final %.6f, tilt %.3f deg\n",
+      worst_z, rec_zmin, sim_zmin, run.torso_z(), run.tilt_deg());
   std::printf("hj2: max rcssserver3d %.2f kicklab %.2f; final %.2f / %.2f deg\n", rec_hj2_max, sim_hj2_max,
               rec_hj2_end, sim_hj2_end);
   std::printf("GYR worst difference %.3f deg/s (largest recorded %.2f), ACC worst difference %.3f m/s^2\n",
@@ -110,7 +111,8 @@ TEST_P(Joints, VelocityCommandMovesAtThatRateAndIsIgnoredOutsideTheStops) {
   ASSERT_TRUE(run.world.set_joint_velocity(run.id, he1, 100.0));
   run.world.step();
   const double clamped = (run.world.sensors(run.id).joint_angles[he1] - b0) * kDeg;
-  std::printf("he1 at 100 rad/s: %.3f deg/cycle (max_speed %.4f rad/s)\n", clamped, run.model.joints[he1].max_speed);
+  std::printf("he1 at 100 rad/s: %.3f deg/cycle (max_speed %.4f rad/s)\n", clamped,
+              run.model.joints[he1].max_speed);
   EXPECT_NEAR(clamped, run.model.joints[he1].max_speed * 0.02 * kDeg, 0.05);
   run.world.set_joint_velocity(run.id, he1, 0.0);
   // Head pitch driven into its +45 deg stop: bounces past it; a 0 sent while beyond it is dropped.
@@ -130,7 +132,9 @@ TEST_P(Joints, VelocityCommandMovesAtThatRateAndIsIgnoredOutsideTheStops) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, Joints, ::testing::Values(PhysicsMode::Exact, PhysicsMode::Fast),
-                         [](const auto& info) { return info.param == PhysicsMode::Exact ? "Exact" : "Fast"; });
+                         [](const auto& info) {
+                           return info.param == PhysicsMode::Exact ? "Exact" : "Fast";
+                         });
 
 }  // namespace
 }  // namespace kicklab::sim

@@ -1,13 +1,13 @@
 // Prints the simulator's speed (no timed assertion: the machine is shared). Targets of issue 2 on one core:
 // Exact mode 1 Nao >= 3000 cycles/s, 22 Naos >= 150 cycles/s with >= 85% of wall time inside the ODE step.
 // The runs still check that every robot keeps standing, so a fast but broken step fails.
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <numbers>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "robot/model.hpp"
 #include "sim/world.hpp"
@@ -20,7 +20,8 @@ void report(int robots, int cycles) {
   const robot::RobotModel model = robot::load_nao(0);
   std::vector<RobotId> ids;
   for (int i = 0; i < robots; ++i)  // spread over the field, 2.5 m apart
-    ids.push_back(world.add_robot(model, {-12.5 + 2.5 * (i % 11), i < 11 ? -4.0 : 4.0, 0.4}, -std::numbers::pi / 2));
+    ids.push_back(
+        world.add_robot(model, {-12.5 + 2.5 * (i % 11), i < 11 ? -4.0 : 4.0, 0.4}, -std::numbers::pi / 2));
   auto cycle = [&] {
     for (RobotId id : ids)
       for (std::size_t j = 0; j < model.joints.size(); ++j) world.set_joint_velocity(id, j, 0.0);
@@ -33,8 +34,9 @@ void report(int robots, int cycles) {
   for (int k = 0; k < cycles; ++k) cycle();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  std::printf("%2d Nao(s): %7.0f cycles/s wall, %7.0f cycles per CPU second, %.1f %% of wall time in dWorldStep\n",
-              robots, cycles / wall, cycles / cpu, 100.0 * (world.ode_seconds() - ode0) / wall);
+  std::printf(
+      "%2d Nao(s): %7.0f cycles/s wall, %7.0f cycles per CPU second, %.1f %% of wall time in dWorldStep\n",
+      robots, cycles / wall, cycles / cpu, 100.0 * (world.ode_seconds() - ode0) / wall);
   for (RobotId id : ids) EXPECT_NEAR(world.torso_pose(id).translation().z(), 0.3839, 0.001);
 }
 

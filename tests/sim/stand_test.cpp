@@ -1,8 +1,8 @@
 // A Nao standing with zero joint velocities for 10 s, against rcssserver3d's stand.txt and types.txt:
 // torso height, uprightness, foot forces, accelerometer.
-#include <cstdio>
-
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "nao_run.hpp"
 #include "physics_fixture.hpp"
@@ -34,12 +34,14 @@ TEST_P(Stand, Type0StandsTenSecondsAtRecordedHeight) {
     }
   }
   const RobotSensors& s = run.world.sensors(run.id);
-  std::printf("torso z: rcssserver3d %.6f, kicklab %.6f (range after 1 s %.6f .. %.6f), tilt max %.4f deg\n", rec_z,
-              run.torso_z(), zmin, zmax, tilt_max);
-  std::printf("ACC z rcssserver3d %.2f kicklab %.4f; FRP rf f_z %.2f / %.4f, lf f_z %.2f / %.4f\n", last.at("acc_z"),
-              s.accel.z(), last.at("rf_fz"), s.forces[0].force.z(), last.at("lf_fz"), s.forces[1].force.z());
+  std::printf("torso z: rcssserver3d %.6f, kicklab %.6f (range after 1 s %.6f .. %.6f), tilt max %.4f deg\n",
+              rec_z, run.torso_z(), zmin, zmax, tilt_max);
+  std::printf("ACC z rcssserver3d %.2f kicklab %.4f; FRP rf f_z %.2f / %.4f, lf f_z %.2f / %.4f\n",
+              last.at("acc_z"), s.accel.z(), last.at("rf_fz"), s.forces[0].force.z(), last.at("lf_fz"),
+              s.forces[1].force.z());
   std::printf("FRP rf c = (%.4f %.4f %.4f), recorded (%.2f %.2f %.2f)\n", s.forces[0].center.x(),
-              s.forces[0].center.y(), s.forces[0].center.z(), last.at("rf_cx"), last.at("rf_cy"), last.at("rf_cz"));
+              s.forces[0].center.y(), s.forces[0].center.z(), last.at("rf_cx"), last.at("rf_cy"),
+              last.at("rf_cz"));
   EXPECT_NEAR(run.torso_z(), rec_z, 1e-4);
   EXPECT_NEAR(zmin, rec_z, 2e-4);
   EXPECT_NEAR(zmax, rec_z, 2e-4);
@@ -57,7 +59,9 @@ TEST_P(Stand, Type0StandsTenSecondsAtRecordedHeight) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, Stand, ::testing::Values(PhysicsMode::Exact, PhysicsMode::Fast),
-                         [](const auto& info) { return info.param == PhysicsMode::Exact ? "Exact" : "Fast"; });
+                         [](const auto& info) {
+                           return info.param == PhysicsMode::Exact ? "Exact" : "Fast";
+                         });
 
 }  // namespace
 }  // namespace kicklab::sim

@@ -1,14 +1,14 @@
 // The five Nao types from scene to standing, against rcssserver3d's types.txt: the accelerometer through
 // creation, init move and beam (its 3g spike and the beam seen one cycle late), standing heights and foot
 // forces (type 4 splits its weight between foot and toe).
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <regex>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "physics_fixture.hpp"
 #include "robot/model.hpp"

@@ -1,12 +1,12 @@
 // World behaviour beyond the recordings: trainer moves and sleep (quirk 13), beam orientation, contact
 // events for the referee, robot removal, and several Worlds stepping in parallel threads.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "nao_run.hpp"
 #include "robot/model.hpp"
@@ -52,7 +52,8 @@ TEST(WorldBehaviour, PlaceRobotSetsUprightYawAndZeroesVelocities) {
   EXPECT_NEAR(t.linear().col(2).z(), 1.0, 1e-9);
   EXPECT_NEAR(run.world.torso_velocity(run.id).norm(), 0.0, 1e-12);
   // The feet keep their place relative to the torso (rigid move).
-  const Eigen::Vector3d foot = t.inverse() * run.world.body_pose(run.id, run.model.body_by_name("rfoot")).translation();
+  const Eigen::Vector3d foot =
+      t.inverse() * run.world.body_pose(run.id, run.model.body_by_name("rfoot")).translation();
   EXPECT_NEAR((foot - run.model.bodies[run.model.body_by_name("rfoot")].position).norm(), 0.0, 1e-4);
   for (int i = 0; i < 100; ++i) run.step_zero();
   EXPECT_NEAR(run.torso_z(), 0.3839, 0.001);
@@ -62,7 +63,8 @@ TEST(WorldBehaviour, PlaceRobotSetsUprightYawAndZeroesVelocities) {
 TEST(WorldBehaviour, ContactEventsReportBallRobotAndGround) {
   NaoRun run;
   const robot::RobotModel& m = run.model;
-  const RobotId other = run.world.add_robot(m, {-5.0, 0.16, 0.4}, -std::numbers::pi / 2);  // shoulder to shoulder
+  const RobotId other =
+      run.world.add_robot(m, {-5.0, 0.16, 0.4}, -std::numbers::pi / 2);  // shoulder to shoulder
   for (int i = 0; i < 30; ++i) {
     for (std::size_t j = 0; j < m.joints.size(); ++j) run.world.set_joint_velocity(other, j, 0.0);
     run.step_zero();
@@ -160,7 +162,7 @@ TEST(WorldBehaviour, BallBouncesOffGoalPostAndBackWall) {
     min_x = std::min(min_x, world.ball_position().x());
   }
   std::printf("ball at the post: min x %.3f, then vx %.2f\n", min_x, world.ball_velocity().x());
-  EXPECT_GT(min_x, -f.length / 2 - 0.05);  // stopped at the post's front face (x = -15)
+  EXPECT_GT(min_x, -f.length / 2 - 0.05);             // stopped at the post's front face (x = -15)
   EXPECT_GT(world.ball_position().x(), min_x + 0.1);  // and came back
 
   world.set_ball_position({-13.0, 0.0, 0.042});
@@ -171,7 +173,7 @@ TEST(WorldBehaviour, BallBouncesOffGoalPostAndBackWall) {
     min_x = std::min(min_x, world.ball_position().x());
   }
   std::printf("ball into the goal: min x %.3f\n", min_x);
-  EXPECT_LT(min_x, -f.length / 2 - 0.1);                       // crossed the line
+  EXPECT_LT(min_x, -f.length / 2 - 0.1);                         // crossed the line
   EXPECT_GT(min_x, -f.length / 2 - f.goal_depth + 0.02 - 0.01);  // but not through the back wall
 }
 
