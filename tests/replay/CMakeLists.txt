@@ -1,0 +1,1 @@
+kicklab_test(replay DEPS kicklab_server nlohmann_json::nlohmann_json)
