@@ -26,17 +26,16 @@ struct Plan {
   int robots;
   Transport transport;
   sim::PhysicsMode physics;
-  std::uint64_t default_cycles;  // about 2 s of wall time at the issue's target speed
 };
 
 // The order of the table. The 22-robot in-process exact run also gives ode_share.
 constexpr Plan kPlans[] = {
-    {"one_nao_inprocess", "1 Nao, in-process", 1, Transport::InProcess, sim::PhysicsMode::Exact, 6000},
-    {"one_nao_tcp", "1 Nao, TCP sync", 1, Transport::Tcp, sim::PhysicsMode::Exact, 4000},
-    {"nao22_inprocess", "22 Naos, in-process", 22, Transport::InProcess, sim::PhysicsMode::Exact, 300},
-    {"nao22_tcp", "22 Naos, TCP sync", 22, Transport::Tcp, sim::PhysicsMode::Exact, 300},
-    {"fast_one_nao_inprocess", "1 Nao, in-process, fast", 1, Transport::InProcess, sim::PhysicsMode::Fast, 20000},
-    {"fast_nao22_inprocess", "22 Naos, in-process, fast", 22, Transport::InProcess, sim::PhysicsMode::Fast, 1000},
+    {"one_nao_inprocess", "1 Nao, in-process", 1, Transport::InProcess, sim::PhysicsMode::Exact},
+    {"one_nao_tcp", "1 Nao, TCP sync", 1, Transport::Tcp, sim::PhysicsMode::Exact},
+    {"nao22_inprocess", "22 Naos, in-process", 22, Transport::InProcess, sim::PhysicsMode::Exact},
+    {"nao22_tcp", "22 Naos, TCP sync", 22, Transport::Tcp, sim::PhysicsMode::Exact},
+    {"fast_one_nao_inprocess", "1 Nao, in-process, fast", 1, Transport::InProcess, sim::PhysicsMode::Fast},
+    {"fast_nao22_inprocess", "22 Naos, in-process, fast", 22, Transport::InProcess, sim::PhysicsMode::Fast},
 };
 
 // Issue 2's targets (one core): exact 1 Nao >= 3000 cycles/s, 22 >= 150 with >= 85 % inside ODE's step;
@@ -121,12 +120,17 @@ SimBenchReport run_sim_bench(const SimBenchOptions& options) {
     e.config.physics = p.physics;
     e.config.seed = options.seed;
     e.config.warmup_cycles = options.quick ? kQuickWarmup : kWarmup;
-    e.config.timed_cycles = options.cycles      ? *options.cycles
-                            : options.quick     ? (p.robots == 1 ? kQuickOneRobotCycles : kQuick22RobotCycles)
-                                                : p.default_cycles;
+    if (options.cycles) {
+      e.config.timed_cycles = *options.cycles;
+    } else if (options.quick) {
+      e.config.timed_cycles = p.robots == 1 ? kQuickOneRobotCycles : kQuick22RobotCycles;
+    } else {
+      e.config.timed_seconds = options.seconds;
+    }
     if (options.progress) {
-      options.progress(fmt::format("bench sim: {} ({} warm-up + {} timed cycles)", e.title,
-                                   e.config.warmup_cycles, e.config.timed_cycles));
+      options.progress(fmt::format("bench sim: {} ({} warm-up cycles, then {})", e.title, e.config.warmup_cycles,
+                                   e.config.timed_seconds ? fmt::format("{:.1f} s", *e.config.timed_seconds)
+                                                          : fmt::format("{} cycles", e.config.timed_cycles)));
     }
     e.result = run_scenario(e.config);
     report.entries.push_back(std::move(e));
@@ -166,6 +170,7 @@ nlohmann::ordered_json to_json(const SimBenchReport& report) {
         {"ode_seconds", r.ode_seconds},
         {"ode_share", r.ode_share()},
         {"cycles_per_second", r.cycles_per_second()},
+        {"cycles_per_cpu_second", r.cycles_per_cpu_second()},
         {"rcssserver3d_cycles_per_second", e.rcssserver3d_cps},
         {"robots_standing", r.robots_standing},
     };
@@ -183,12 +188,12 @@ std::string to_table(const SimBenchReport& report) {
   const auto& m = report.machine;
   out += fmt::format("kicklab bench sim: {} ({} cores), {}, {} build{}\n", m.cpu, m.nproc, m.compiler, m.build_type,
                      report.quick ? ", QUICK run (too short to measure)" : "");
-  out += fmt::format("{:<27} {:>7} {:>8} {:>10} {:>8} {:>8} {:>6} {:>9}\n", "scenario", "cycles", "wall s", "cycles/s",
-                     "x real", "x rcss", "ODE %", "standing");
+  out += fmt::format("{:<27} {:>7} {:>7} {:>9} {:>10} {:>7} {:>7} {:>6} {:>9}\n", "scenario", "cycles", "wall s",
+                     "cycles/s", "per CPU s", "x real", "x rcss", "ODE %", "standing");
   for (const auto& e : report.entries) {
     const auto& r = e.result;
-    out += fmt::format("{:<27} {:>7} {:>8.3f} {:>10.0f} {:>8.1f} {:>8.2f} {:>6.1f} {:>6}/{}\n", e.title, r.cycles,
-                       r.wall_seconds, r.cycles_per_second(), r.real_time_factor(),
+    out += fmt::format("{:<27} {:>7} {:>7.3f} {:>9.0f} {:>10.0f} {:>7.1f} {:>7.2f} {:>6.1f} {:>6}/{}\n", e.title,
+                       r.cycles, r.wall_seconds, r.cycles_per_second(), r.cycles_per_cpu_second(), r.real_time_factor(),
                        r.cycles_per_second() / e.rcssserver3d_cps, 100.0 * r.ode_share(), r.robots_standing,
                        r.robots);
   }

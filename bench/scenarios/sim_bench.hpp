@@ -17,7 +17,8 @@ namespace kicklab::bench {
 
 struct SimBenchOptions {
   bool quick = false;                   // a few cycles per scenario: a smoke test, not a measurement
-  std::optional<std::uint64_t> cycles;  // timed cycles of every scenario (default: about 2 s of each)
+  std::optional<std::uint64_t> cycles;  // timed cycles of every scenario, instead of `seconds` of each
+  double seconds = 2.0;                 // wall time of each scenario's timed part (unless cycles or quick)
   std::uint64_t seed = 1;
   std::function<void(std::string_view)> progress;  // one line per scenario started; may be empty
 };

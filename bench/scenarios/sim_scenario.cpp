@@ -70,7 +70,8 @@ ScenarioResult run_scenario(const ScenarioConfig& config) {
   }
 
   const double cpu0 = cpu_now();
-  const auto stats = srv.run(server::RunLimits{config.timed_cycles, std::nullopt, {}});
+  const auto stats = config.timed_seconds ? srv.run(server::RunLimits{std::nullopt, *config.timed_seconds, {}})
+                                          : srv.run(server::RunLimits{config.timed_cycles, std::nullopt, {}});
   const double cpu1 = cpu_now();
   if (clients) clients->stop();  // throws if the client thread failed
 

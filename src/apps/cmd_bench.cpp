@@ -23,7 +23,8 @@ namespace {
 struct BenchSimArgs {
   bool json = false;
   bool quick = false;
-  std::uint64_t cycles = 0;  // 0: each scenario's default
+  std::uint64_t cycles = 0;  // 0: run each scenario for `seconds`
+  double seconds = 2.0;
   std::uint64_t seed = 1;
 };
 
@@ -37,6 +38,7 @@ int run_bench_sim(const BenchSimArgs& a) {
   bench::SimBenchOptions o;
   o.quick = a.quick;
   if (a.cycles > 0) o.cycles = a.cycles;
+  o.seconds = a.seconds;
   o.seed = a.seed;
   if (isatty(STDERR_FILENO)) {
     o.progress = [](std::string_view line) {
@@ -64,8 +66,10 @@ void register_bench_command(CLI::App& app) {
       "sim", "simulator speed: 1 and 22 standing Naos, in-process and TCP sync, exact and fast physics");
   sim->add_flag("--json", args->json, "print one JSON object (the figures of issue 2) instead of a table");
   sim->add_flag("--quick", args->quick, "a few cycles per scenario: checks that it runs, measures nothing");
-  sim->add_option("--cycles", args->cycles,
-                  "timed cycles of every scenario (default: about 2 s of each at its target speed)")
+  sim->add_option("--cycles", args->cycles, "timed cycles of every scenario (instead of --seconds of each)")
+      ->check(CLI::PositiveNumber);
+  sim->add_option("--seconds", args->seconds, "wall time of each scenario's timed part, after its warm-up")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sim->add_option("--seed", args->seed, "seed of the simulations (beam and vision noise)")->capture_default_str();
   sim->callback([args] {
