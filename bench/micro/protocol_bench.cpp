@@ -29,10 +29,18 @@ void BM_PerceptionWriterFullNao(benchmark::State& state) {
     std::size_t force = 0;
     for (const auto kind : p.order) {
       switch (kind) {
-        case protocol::PerceptKind::Time: w.time(*p.time); break;
-        case protocol::PerceptKind::GameState: w.game_state(*p.game_state); break;
-        case protocol::PerceptKind::Gyro: w.gyro(p.gyro->name, p.gyro->value); break;
-        case protocol::PerceptKind::Accel: w.accel(p.accel->name, p.accel->value); break;
+        case protocol::PerceptKind::Time:
+          w.time(*p.time);
+          break;
+        case protocol::PerceptKind::GameState:
+          w.game_state(*p.game_state);
+          break;
+        case protocol::PerceptKind::Gyro:
+          w.gyro(p.gyro->name, p.gyro->value);
+          break;
+        case protocol::PerceptKind::Accel:
+          w.accel(p.accel->name, p.accel->value);
+          break;
         case protocol::PerceptKind::Joint: {
           const auto& j = p.joints[joint++];
           w.joint(j.name, j.angle_deg);
@@ -43,15 +51,19 @@ void BM_PerceptionWriterFullNao(benchmark::State& state) {
           w.force(f.name, f.center, f.force);
           break;
         }
-        case protocol::PerceptKind::See: w.see(*p.see); break;
+        case protocol::PerceptKind::See:
+          w.see(*p.see);
+          break;
         case protocol::PerceptKind::Hear:
-        case protocol::PerceptKind::Unknown: break;
+        case protocol::PerceptKind::Unknown:
+          break;
       }
     }
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(out.size()));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(out.size()));
   state.counters["message_bytes"] = static_cast<double>(out.size());
 }
 BENCHMARK(BM_PerceptionWriterFullNao);
@@ -63,7 +75,8 @@ void BM_ParsePerception(benchmark::State& state) {
     auto p = protocol::parse_perception(text);
     benchmark::DoNotOptimize(p);
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(text.size()));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(text.size()));
 }
 BENCHMARK(BM_ParsePerception);
 
@@ -75,7 +88,8 @@ void BM_PerceptionParserReused(benchmark::State& state) {
     const auto& p = parser.parse(text);
     benchmark::DoNotOptimize(&p);
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(text.size()));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(text.size()));
 }
 BENCHMARK(BM_PerceptionParserReused);
 
@@ -89,7 +103,8 @@ void BM_DecodeAction22Hinges(benchmark::State& state) {
     benchmark::DoNotOptimize(a);
   }
   if (!faults.empty()) state.SkipWithError("the 22-hinge reply decoded with faults");
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(text.size()));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(text.size()));
 }
 BENCHMARK(BM_DecodeAction22Hinges);
 

@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-
 #include <memory>
 #include <numbers>
 #include <vector>
@@ -18,7 +17,9 @@
 namespace kicklab::bench {
 namespace {
 
-sim::PhysicsMode mode_of(std::int64_t arg) { return arg == 0 ? sim::PhysicsMode::Exact : sim::PhysicsMode::Fast; }
+sim::PhysicsMode mode_of(std::int64_t arg) {
+  return arg == 0 ? sim::PhysicsMode::Exact : sim::PhysicsMode::Fast;
+}
 
 // Args: robots, physics (0 exact, 1 fast).
 void BM_WorldStep(benchmark::State& state) {
@@ -29,18 +30,22 @@ void BM_WorldStep(benchmark::State& state) {
   const robot::RobotModel model = robot::load_nao(0);
   std::vector<sim::RobotId> ids;
   for (int i = 0; i < robots; ++i)  // 2.5 m apart, as the sim speed test places them
-    ids.push_back(world.add_robot(model, {-12.5 + 2.5 * (i % 11), i < 11 ? -4.0 : 4.0, 0.4}, -std::numbers::pi / 2));
+    ids.push_back(
+        world.add_robot(model, {-12.5 + 2.5 * (i % 11), i < 11 ? -4.0 : 4.0, 0.4}, -std::numbers::pi / 2));
   auto cycle = [&] {
-    for (auto id : ids)  // every hinge commanded every cycle keeps the robots awake, as the scripted agents do
+    for (auto id :
+         ids)  // every hinge commanded every cycle keeps the robots awake, as the scripted agents do
       for (std::size_t j = 0; j < model.joints.size(); ++j) world.set_joint_velocity(id, j, 0.0);
     world.step();
   };
   for (int k = 0; k < 25; ++k) cycle();  // land
   const double ode0 = world.ode_seconds();
   for (auto _ : state) cycle();
-  state.counters["cycles_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["cycles_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["ode_s_per_cycle"] =
-      (world.ode_seconds() - ode0) / static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
+      (world.ode_seconds() - ode0) /
+      static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
 }
 BENCHMARK(BM_WorldStep)
     ->ArgNames({"robots", "fast"})
@@ -61,9 +66,11 @@ void BM_SimulationCycle(benchmark::State& state) {
   for (int k = 0; k < 50; ++k) sim.cycle();  // handshake, beam, landing
   const double ode0 = sim.world().ode_seconds();
   for (auto _ : state) sim.cycle();
-  state.counters["cycles_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["cycles_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["ode_s_per_cycle"] =
-      (sim.world().ode_seconds() - ode0) / static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
+      (sim.world().ode_seconds() - ode0) /
+      static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
 }
 BENCHMARK(BM_SimulationCycle)
     ->ArgNames({"robots", "fast"})

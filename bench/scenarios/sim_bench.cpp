@@ -1,11 +1,11 @@
 #include "bench/scenarios/sim_bench.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <fstream>
 #include <stdexcept>
 #include <thread>
-
-#include <fmt/format.h>
 
 #ifndef KICKLAB_BUILD_TYPE
 #define KICKLAB_BUILD_TYPE "unknown"
@@ -45,7 +45,7 @@ struct TargetPlan {
   double minimum;
 };
 constexpr TargetPlan kTargets[] = {
-    {"one_nao_inprocess_cps", 3000.0}, {"nao22_inprocess_cps", 150.0},        {"ode_share", 0.85},
+    {"one_nao_inprocess_cps", 3000.0},       {"nao22_inprocess_cps", 150.0},      {"ode_share", 0.85},
     {"fast_one_nao_inprocess_cps", 10000.0}, {"fast_nao22_inprocess_cps", 500.0},
 };
 
@@ -128,7 +128,8 @@ SimBenchReport run_sim_bench(const SimBenchOptions& options) {
       e.config.timed_seconds = options.seconds;
     }
     if (options.progress) {
-      options.progress(fmt::format("bench sim: {} ({} warm-up cycles, then {})", e.title, e.config.warmup_cycles,
+      options.progress(fmt::format("bench sim: {} ({} warm-up cycles, then {})", e.title,
+                                   e.config.warmup_cycles,
                                    e.config.timed_seconds ? fmt::format("{:.1f} s", *e.config.timed_seconds)
                                                           : fmt::format("{} cycles", e.config.timed_cycles)));
     }
@@ -186,20 +187,21 @@ nlohmann::ordered_json to_json(const SimBenchReport& report) {
 std::string to_table(const SimBenchReport& report) {
   std::string out;
   const auto& m = report.machine;
-  out += fmt::format("kicklab bench sim: {} ({} cores), {}, {} build{}\n", m.cpu, m.nproc, m.compiler, m.build_type,
-                     report.quick ? ", QUICK run (too short to measure)" : "");
-  out += fmt::format("{:<27} {:>7} {:>7} {:>9} {:>10} {:>7} {:>7} {:>6} {:>9}\n", "scenario", "cycles", "wall s",
-                     "cycles/s", "per CPU s", "x real", "x rcss", "ODE %", "standing");
+  out += fmt::format("kicklab bench sim: {} ({} cores), {}, {} build{}\n", m.cpu, m.nproc, m.compiler,
+                     m.build_type, report.quick ? ", QUICK run (too short to measure)" : "");
+  out += fmt::format("{:<27} {:>7} {:>7} {:>9} {:>10} {:>7} {:>7} {:>6} {:>9}\n", "scenario", "cycles",
+                     "wall s", "cycles/s", "per CPU s", "x real", "x rcss", "ODE %", "standing");
   for (const auto& e : report.entries) {
     const auto& r = e.result;
-    out += fmt::format("{:<27} {:>7} {:>7.3f} {:>9.0f} {:>10.0f} {:>7.1f} {:>7.2f} {:>6.1f} {:>6}/{}\n", e.title,
-                       r.cycles, r.wall_seconds, r.cycles_per_second(), r.cycles_per_cpu_second(), r.real_time_factor(),
-                       r.cycles_per_second() / e.rcssserver3d_cps, 100.0 * r.ode_share(), r.robots_standing,
-                       r.robots);
+    out += fmt::format("{:<27} {:>7} {:>7.3f} {:>9.0f} {:>10.0f} {:>7.1f} {:>7.2f} {:>6.1f} {:>6}/{}\n",
+                       e.title, r.cycles, r.wall_seconds, r.cycles_per_second(), r.cycles_per_cpu_second(),
+                       r.real_time_factor(), r.cycles_per_second() / e.rcssserver3d_cps,
+                       100.0 * r.ode_share(), r.robots_standing, r.robots);
   }
-  out += fmt::format("x rcss: over rcssserver3d 0.7.3's {:.0f} (1 agent) and {:.0f} (22 agents) cycles/s, sync mode, "
-                     "all joints moving\n",
-                     kRcssOneAgentCps, kRcss22AgentsCps);
+  out += fmt::format(
+      "x rcss: over rcssserver3d 0.7.3's {:.0f} (1 agent) and {:.0f} (22 agents) cycles/s, sync mode, "
+      "all joints moving\n",
+      kRcssOneAgentCps, kRcss22AgentsCps);
   out += "targets (issue 2, one core):\n";
   for (const auto& t : report.targets) {
     const bool share = t.key == "ode_share";

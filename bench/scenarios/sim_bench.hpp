@@ -4,12 +4,11 @@
 // with a pass flag each, and what machine it ran on. Machines are noisy: compare ratios from one run.
 #include <cstdint>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "bench/scenarios/sim_scenario.hpp"
 
@@ -24,8 +23,8 @@ struct SimBenchOptions {
 };
 
 struct SimBenchEntry {
-  std::string key;            // one_nao_inprocess, nao22_tcp, fast_nao22_inprocess, ...
-  std::string title;          // "1 Nao, in-process, exact"
+  std::string key;    // one_nao_inprocess, nao22_tcp, fast_nao22_inprocess, ...
+  std::string title;  // "1 Nao, in-process, exact"
   ScenarioConfig config;
   ScenarioResult result;
   double rcssserver3d_cps = 0.0;  // rcssserver3d 0.7.3 with the same number of agents moving all joints
@@ -50,7 +49,7 @@ struct SimBenchReport {
   std::vector<SimBenchTarget> targets;
   MachineInfo machine;
   bool quick = false;
-  double ode_share = 0.0;  // of nao22_inprocess (exact physics)
+  double ode_share = 0.0;                                  // of nao22_inprocess (exact physics)
   const SimBenchEntry& entry(std::string_view key) const;  // throws std::out_of_range
   bool all_targets_pass() const;
 };

@@ -1,13 +1,13 @@
 #include "bench/scenarios/sim_scenario.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <memory>
 #include <optional>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "bench/scenarios/tcp_agent_clients.hpp"
 #include "server/scripted_agent.hpp"
@@ -19,7 +19,8 @@ namespace {
 
 double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-// Standing as `kicklab server --duration` judges it: torso well above the referee's 0.25 m line, nearly upright.
+// Standing as `kicklab server --duration` judges it: torso well above the referee's 0.25 m line, nearly
+// upright.
 void count_standing(const server::Simulation& sim, ScenarioResult& r) {
   for (const auto& a : sim.agents()) {
     if (!a.robot) continue;
@@ -66,12 +67,14 @@ ScenarioResult run_scenario(const ScenarioConfig& config) {
   if (srv.simulation().robot_count() != static_cast<std::size_t>(config.robots)) {
     if (clients) clients->stop();
     throw std::runtime_error(fmt::format("bench: {} of {} robots in the world after {} warm-up cycles",
-                                         srv.simulation().robot_count(), config.robots, config.warmup_cycles));
+                                         srv.simulation().robot_count(), config.robots,
+                                         config.warmup_cycles));
   }
 
   const double cpu0 = cpu_now();
-  const auto stats = config.timed_seconds ? srv.run(server::RunLimits{std::nullopt, *config.timed_seconds, {}})
-                                          : srv.run(server::RunLimits{config.timed_cycles, std::nullopt, {}});
+  const auto stats = config.timed_seconds
+                         ? srv.run(server::RunLimits{std::nullopt, *config.timed_seconds, {}})
+                         : srv.run(server::RunLimits{config.timed_cycles, std::nullopt, {}});
   const double cpu1 = cpu_now();
   if (clients) clients->stop();  // throws if the client thread failed
 

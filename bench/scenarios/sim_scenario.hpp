@@ -30,9 +30,13 @@ struct ScenarioResult {
   int robots = 0;              // robots in the world at the end
   int robots_standing = 0;     // of those, torso above 0.3 m and tilted less than 30 degrees
   double cycle_seconds = 0.0;  // simulated time per cycle (the spec's 20 ms): real time is 1/cycle_seconds
-  double cycles_per_second() const { return wall_seconds > 0.0 ? static_cast<double>(cycles) / wall_seconds : 0.0; }
+  double cycles_per_second() const {
+    return wall_seconds > 0.0 ? static_cast<double>(cycles) / wall_seconds : 0.0;
+  }
   // On a shared machine the CPU rate is steadier than the wall rate (TCP: server and client thread together).
-  double cycles_per_cpu_second() const { return cpu_seconds > 0.0 ? static_cast<double>(cycles) / cpu_seconds : 0.0; }
+  double cycles_per_cpu_second() const {
+    return cpu_seconds > 0.0 ? static_cast<double>(cycles) / cpu_seconds : 0.0;
+  }
   double real_time_factor() const { return cycles_per_second() * cycle_seconds; }
   double ode_share() const { return wall_seconds > 0.0 ? ode_seconds / wall_seconds : 0.0; }
 };

@@ -1,6 +1,7 @@
 #include "bench/scenarios/tcp_agent_clients.hpp"
 
 #include <arpa/inet.h>
+#include <fmt/format.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <poll.h>
@@ -10,8 +11,6 @@
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "protocol/framing.hpp"
 #include "robot/model.hpp"
@@ -88,7 +87,9 @@ TcpAgentClients::~TcpAgentClients() {
   for (int fd : fds_) ::close(fd);
 }
 
-void TcpAgentClients::start() { thread_ = std::thread([this] { serve(); }); }
+void TcpAgentClients::start() {
+  thread_ = std::thread([this] { serve(); });
+}
 
 void TcpAgentClients::stop() {
   if (!thread_.joinable()) return;

@@ -1,9 +1,9 @@
 #pragma once
-// Scripted agents over real TCP sockets, all served by one client thread, as rcssserver3d's speed was measured
-// with one process driving all its agents (rcssserver3d.md 8.3). Each socket sends its scene on connecting and
-// answers every perception at once with what a ScriptedAgent would send (init, beam, then every hinge and
-// (syn)), in rcssserver3d's 4-byte big-endian framing. The thread only moves bytes: it does not parse the
-// perceptions, so what is timed is the server.
+// Scripted agents over real TCP sockets, all served by one client thread, as rcssserver3d's speed was
+// measured with one process driving all its agents (rcssserver3d.md 8.3). Each socket sends its scene on
+// connecting and answers every perception at once with what a ScriptedAgent would send (init, beam, then
+// every hinge and (syn)), in rcssserver3d's 4-byte big-endian framing. The thread only moves bytes: it does
+// not parse the perceptions, so what is timed is the server.
 #include <atomic>
 #include <cstdint>
 #include <string>

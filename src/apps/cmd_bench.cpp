@@ -1,17 +1,16 @@
-// `kicklab bench sim`: the simulator's speed (issue 2, "Speed"): cycles per second for 1 and 22 standing Naos,
-// in-process and over TCP in sync mode, exact and fast physics, the share of time inside ODE, against real
-// time, rcssserver3d's measured speed and the issue's targets. `make bench` runs it with --json.
+// `kicklab bench sim`: the simulator's speed (issue 2, "Speed"): cycles per second for 1 and 22 standing
+// Naos, in-process and over TCP in sync mode, exact and fast physics, the share of time inside ODE, against
+// real time, rcssserver3d's measured speed and the issue's targets. `make bench` runs it with --json.
+#include <fmt/format.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <memory>
 #include <optional>
-
-#include <CLI/CLI.hpp>
-#include <fmt/format.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
 
 #include "apps/commands.hpp"
 #include "bench/scenarios/sim_bench.hpp"
@@ -71,7 +70,8 @@ void register_bench_command(CLI::App& app) {
   sim->add_option("--seconds", args->seconds, "wall time of each scenario's timed part, after its warm-up")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  sim->add_option("--seed", args->seed, "seed of the simulations (beam and vision noise)")->capture_default_str();
+  sim->add_option("--seed", args->seed, "seed of the simulations (beam and vision noise)")
+      ->capture_default_str();
   sim->callback([args] {
     try {
       set_exit_code(run_bench_sim(*args));

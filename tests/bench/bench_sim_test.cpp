@@ -1,14 +1,13 @@
 // Smoke tests of `kicklab bench sim`: it runs every scenario and reports every figure with a sane value.
 // No speed is asserted (the machine is shared and noisy); what is asserted could still fail: a missing key,
 // a zero or negative rate, an ODE share outside (0, 1], cycles not counted as asked, robots that fell.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
-#include <string>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "bench/scenarios/sim_scenario.hpp"
 #include "shared_dir.hpp"
@@ -86,8 +85,9 @@ TEST(BenchSimJson, QuickRunPrintsOneObjectWithEveryFigure) {
 TEST(BenchSimTable, WithoutJsonPrintsATableOfTheScenarios) {
   const auto r = run_command(kicklab_binary() + " bench sim --quick --cycles 5");
   ASSERT_EQ(r.status, 0) << r.out;
-  for (const char* title : {"1 Nao, in-process", "1 Nao, TCP sync", "22 Naos, in-process", "22 Naos, TCP sync",
-                            "1 Nao, in-process, fast", "22 Naos, in-process, fast", "ode_share"}) {
+  for (const char* title :
+       {"1 Nao, in-process", "1 Nao, TCP sync", "22 Naos, in-process", "22 Naos, TCP sync",
+        "1 Nao, in-process, fast", "22 Naos, in-process, fast", "ode_share"}) {
     EXPECT_NE(r.out.find(title), std::string::npos) << title << " missing from:\n" << r.out;
   }
   EXPECT_EQ(r.out.find('{'), std::string::npos) << "a table, not JSON:\n" << r.out;
