@@ -124,11 +124,13 @@ class Replay {
     for (const auto& a : sim.agents()) {
       if (a.robot) poses_before[a.id] = sim.world().torso_pose(*a.robot);
     }
+    ball_before = sim.world().ball_position();
     sim.cycle();
   }
   server::Simulation sim;
   std::map<server::AgentId, std::deque<std::string>> inbox;
   std::map<server::AgentId, Eigen::Isometry3d> poses_before;
+  Eigen::Vector3d ball_before = Eigen::Vector3d::Zero();
 };
 
 inline bool is_landmark(const std::string& name) { return name.size() == 3 && (name[0] == 'F' || name[0] == 'G'); }
