@@ -79,10 +79,17 @@ std::string compiler() {
 #endif
 }
 
-double figure(const SimBenchReport& r, const std::string& key) {
-  if (key == "ode_share") return r.ode_share;
-  const std::string suffix = "_cps";
-  return r.entry(key.substr(0, key.size() - suffix.size())).result.cycles_per_second();
+SimBenchTarget target(const SimBenchReport& r, const TargetPlan& plan) {
+  SimBenchTarget t{plan.key, plan.minimum, 0.0, std::nullopt};
+  if (t.key == "ode_share") {
+    t.value = r.ode_share;
+  } else {
+    const std::string suffix = "_cps";
+    const auto& result = r.entry(t.key.substr(0, t.key.size() - suffix.size())).result;
+    t.value = result.cycles_per_second();
+    t.cpu_value = result.cycles_per_cpu_second();
+  }
+  return t;
 }
 
 }  // namespace
@@ -137,7 +144,7 @@ SimBenchReport run_sim_bench(const SimBenchOptions& options) {
     report.entries.push_back(std::move(e));
   }
   report.ode_share = report.entry("nao22_inprocess").result.ode_share();
-  for (const TargetPlan& t : kTargets) report.targets.push_back({t.key, t.minimum, figure(report, t.key)});
+  for (const TargetPlan& t : kTargets) report.targets.push_back(target(report, t));
   return report;
 }
 
@@ -153,7 +160,12 @@ nlohmann::ordered_json to_json(const SimBenchReport& report) {
 
   auto& targets = j["targets"];
   for (const auto& t : report.targets) {
-    targets[t.key] = {{"minimum", t.minimum}, {"value", t.value}, {"pass", t.pass()}};
+    auto& o = targets[t.key];
+    o = {{"minimum", t.minimum}, {"value", t.value}, {"pass", t.pass()}};
+    if (t.cpu_value) {
+      o["per_cpu_second"] = *t.cpu_value;
+      o["pass_per_cpu_second"] = t.cpu_pass();
+    }
   }
   j["all_targets_pass"] = report.all_targets_pass();
 
@@ -205,10 +217,13 @@ std::string to_table(const SimBenchReport& report) {
   out += "targets (issue 2, one core):\n";
   for (const auto& t : report.targets) {
     const bool share = t.key == "ode_share";
-    out += fmt::format("  {:<28} {:>10} >= {:<8} {}\n", t.key,
+    out += fmt::format("  {:<28} {:>10} >= {:<8} {} {}\n", t.key,
                        share ? fmt::format("{:.3f}", t.value) : fmt::format("{:.0f}", t.value),
                        share ? fmt::format("{:.2f}", t.minimum) : fmt::format("{:.0f}", t.minimum),
-                       t.pass() ? "pass" : "FAIL");
+                       t.pass() ? "pass" : "FAIL",
+                       t.cpu_value ? fmt::format("(per CPU second: {:.0f}, {})", *t.cpu_value,
+                                                 t.cpu_pass() ? "pass" : "FAIL")
+                                   : std::string());
   }
   return out;
 }

@@ -34,7 +34,11 @@ struct SimBenchTarget {
   std::string key;  // a reported figure: one_nao_inprocess_cps, ode_share, ...
   double minimum = 0.0;
   double value = 0.0;
+  // For rates: cycles per CPU second of the same run. On a machine shared with other work the wall rate
+  // drops while this one holds; with the machine to itself the two agree (a single-threaded server).
+  std::optional<double> cpu_value;
   bool pass() const { return value >= minimum; }
+  bool cpu_pass() const { return cpu_value.value_or(value) >= minimum; }
 };
 
 struct MachineInfo {

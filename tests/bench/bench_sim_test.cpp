@@ -76,6 +76,13 @@ TEST(BenchSimJson, QuickRunPrintsOneObjectWithEveryFigure) {
     EXPECT_DOUBLE_EQ(t["value"].get<double>(), j[name].get<double>()) << name;
     EXPECT_EQ(t["pass"].get<bool>(), t["value"].get<double>() >= t["minimum"].get<double>()) << name;
     all = all && t["pass"].get<bool>();
+    if (name != "ode_share") {  // rates also against CPU time, which a shared machine does not dilute
+      ASSERT_TRUE(t.contains("per_cpu_second")) << name;
+      EXPECT_GT(t["per_cpu_second"].get<double>(), 0.0) << name;
+      EXPECT_EQ(t["pass_per_cpu_second"].get<bool>(),
+                t["per_cpu_second"].get<double>() >= t["minimum"].get<double>())
+          << name;
+    }
   }
   EXPECT_EQ(j["all_targets_pass"].get<bool>(), all);
   EXPECT_GE(j["machine"]["nproc"].get<int>(), 1);
