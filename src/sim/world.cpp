@@ -16,6 +16,7 @@
 #include <string>
 
 #include "sim/contact_surface_mix.hpp"
+#include "sim/fast_joint_groups.hpp"
 #include "sim/feedback_pool.hpp"
 #include "sim/field_obstacles.hpp"
 #include "sim/ode_runtime.hpp"
@@ -107,11 +108,29 @@ struct World::Impl {
     Aabb aabb;
   };
 
+  // Fast mode: hinges merged into one ODE joint (ball or universal) plus a user-mode angular motor whose
+  // axes are the dual basis of the hinge axes (see fast_joint_groups.hpp), set before every step.
+  struct JointGroup {
+    JointGroupPlan plan;
+    std::vector<Vec3> axes;  // hinge axes, robot frame, parent end first
+    dJointID constraint = nullptr;
+    dJointID motor = nullptr;
+    dBodyID parent = nullptr, child = nullptr;
+    double angle[3] = {0, 0, 0};  // hinge angles as of the last update_angles()
+    double vel[3] = {0, 0, 0};    // commanded hinge velocities (rad/s)
+  };
+
   struct Robot {
     RobotId id = 0;
     robot::RobotModel model;
-    std::vector<dBodyID> bodies;
-    std::vector<dJointID> joints;
+    std::vector<dBodyID> bodies;  // per model body: the ODE body carrying it (Fast: lumped ones share)
+    std::vector<dBodyID> ode_bodies;  // each ODE body once, creation order (Exact: == bodies)
+    std::vector<double> drag_scale;   // per ode_bodies entry: how many model bodies it carries
+    std::vector<Vec3> frame_offset;   // per model body: its centre in its ODE body's frame (Exact: 0)
+    std::vector<int> lumped_group, lumped_slot;  // per model body: group and chain position, or -1
+    std::vector<dJointID> joints;     // per model joint: its hinge, or nullptr when in a group
+    std::vector<int> joint_group, joint_slot;  // per model joint: group index and slot, or -1
+    std::vector<JointGroup> groups;
     std::vector<Collider> colliders;
     Aabb aabb;           // union of the colliders', refreshed each collision pass
     bool awake = false;  // any body enabled, refreshed each collision pass
@@ -205,11 +224,18 @@ struct World::Impl {
 
   static void destroy_robot_bodies(Robot& r) {
     for (Collider& c : r.colliders) dGeomDestroy(c.geom);
-    for (dJointID j : r.joints) dJointDestroy(j);
-    for (dBodyID b : r.bodies) dBodyDestroy(b);
+    for (dJointID j : r.joints)
+      if (j != nullptr) dJointDestroy(j);
+    for (JointGroup& g : r.groups) {
+      dJointDestroy(g.motor);
+      dJointDestroy(g.constraint);
+    }
+    for (dBodyID b : r.ode_bodies) dBodyDestroy(b);
     r.colliders.clear();
     r.joints.clear();
+    r.groups.clear();
     r.bodies.clear();
+    r.ode_bodies.clear();
   }
 
   Robot& robot(RobotId id) {
@@ -224,6 +250,12 @@ struct World::Impl {
     auto r = std::make_unique<Robot>();
     r->id = next_id++;
     r->model = model;
+    if (spec.physics.mode == PhysicsMode::Fast) {
+      build_reduced(*r, torso_position, yaw);
+      finish_robot(*r);
+      robots.push_back(std::move(r));
+      return robots.back()->id;
+    }
     const Mat3 rot = yaw_rotation(yaw);
     dMatrix3 R;
     to_ode(rot, R);
@@ -267,6 +299,23 @@ struct World::Impl {
       dJointSetHingeParam(j, dParamBounce, hp.bounce);
       r->joints.push_back(j);
     }
+    r->ode_bodies = r->bodies;
+    finish_robot(*r);
+    robots.push_back(std::move(r));
+    return robots.back()->id;
+  }
+
+  // Per-robot bookkeeping common to both modes.
+  static void finish_robot(Robot& rr) {
+    Robot* r = &rr;
+    const robot::RobotModel& model = r->model;
+    const std::size_t nb = model.bodies.size(), nj = model.joints.size();
+    if (r->drag_scale.empty()) r->drag_scale.assign(r->ode_bodies.size(), 1.0);
+    if (r->frame_offset.empty()) r->frame_offset.assign(nb, Vec3::Zero());
+    if (r->lumped_group.empty()) r->lumped_group.assign(nb, -1);
+    if (r->lumped_slot.empty()) r->lumped_slot.assign(nb, -1);
+    if (r->joint_group.empty()) r->joint_group.assign(nj, -1);
+    if (r->joint_slot.empty()) r->joint_slot.assign(nj, -1);
     const std::size_t ns = model.force_sensors.size();
     r->sensors.joint_angles.assign(model.joints.size(), 0.0);
     r->sensors.forces.assign(ns, ForceReading{});
@@ -274,8 +323,203 @@ struct World::Impl {
     r->centre_sum.assign(ns, Vec3::Zero());
     r->force_weight.assign(ns, 0.0);
     r->contact_count.assign(ns, 0);
-    robots.push_back(std::move(r));
-    return robots.back()->id;
+  }
+
+  // Fast mode's robot: hinge groups merged (fast_joint_groups.hpp), their mass-only spheres lumped into the
+  // group's child. A body whose mass centre moves keeps its model frame through frame_offset and offset
+  // geoms, so poses, FRP and collisions see the same shapes in the same places.
+  void build_reduced(Robot& r, const Vec3& torso_position, double yaw) {
+    const robot::RobotModel& model = r.model;
+    const std::size_t nb = model.bodies.size(), nj = model.joints.size();
+    const Mat3 rot = yaw_rotation(yaw);
+    dMatrix3 R;
+    to_ode(rot, R);
+    const std::vector<JointGroupPlan> plans = plan_joint_groups(model);
+    r.bodies.assign(nb, nullptr);
+    r.frame_offset.assign(nb, Vec3::Zero());
+    r.lumped_group.assign(nb, -1);
+    r.lumped_slot.assign(nb, -1);
+    r.joint_group.assign(nj, -1);
+    r.joint_slot.assign(nj, -1);
+    std::vector<std::vector<std::size_t>> carried(nb);  // lumped bodies carried by each group child
+    for (std::size_t g = 0; g < plans.size(); ++g) {
+      for (std::size_t i = 0; i < plans[g].lumped.size(); ++i) {
+        r.lumped_group[plans[g].lumped[i]] = static_cast<int>(g);
+        r.lumped_slot[plans[g].lumped[i]] = static_cast<int>(i);
+        carried[plans[g].child].push_back(plans[g].lumped[i]);
+      }
+      for (std::size_t i = 0; i < plans[g].joints.size(); ++i) {
+        r.joint_group[plans[g].joints[i]] = static_cast<int>(g);
+        r.joint_slot[plans[g].joints[i]] = static_cast<int>(i);
+      }
+    }
+    std::vector<int> body_sensor(nb, -1);
+    for (std::size_t s = 0; s < model.force_sensors.size(); ++s)
+      body_sensor.at(model.force_sensors[s].body) = static_cast<int>(s);
+    for (std::size_t i = 0; i < nb; ++i) {
+      if (r.lumped_group[i] >= 0) continue;
+      const robot::BodySpec& bs = model.bodies[i];
+      dMass m;
+      dBodyID b = dBodyCreate(world);
+      set_mass(b, bs.shape, bs.mass);
+      dBodyGetMass(b, &m);
+      for (std::size_t l : carried[i]) {
+        const robot::BodySpec& ls = model.bodies[l];
+        dMass ml;
+        dMassSetSphereTotal(&ml, ls.mass, ls.shape.radius);
+        const Vec3 d = ls.position - bs.position;
+        dMassTranslate(&ml, d.x(), d.y(), d.z());
+        dMassAdd(&m, &ml);
+      }
+      const Vec3 com(m.c[0], m.c[1], m.c[2]);  // relative to the model centre, robot frame
+      dMassTranslate(&m, -com.x(), -com.y(), -com.z());
+      dBodySetMass(b, &m);
+      const Vec3 p = torso_position + rot * (bs.position + com);
+      dBodySetPosition(b, p.x(), p.y(), p.z());
+      dBodySetRotation(b, R);
+      r.bodies[i] = b;
+      r.frame_offset[i] = -com;
+      r.ode_bodies.push_back(b);
+      r.drag_scale.push_back(1.0 + static_cast<double>(carried[i].size()));
+      for (std::size_t l : carried[i]) {
+        r.bodies[l] = b;
+        r.frame_offset[l] = model.bodies[l].position - bs.position - com;
+      }
+      if (bs.has_collider) {
+        Collider c;
+        c.geom = make_geom(bs.shape);
+        dGeomSetBody(c.geom, b);
+        if (com.squaredNorm() > 0.0) dGeomSetOffsetPosition(c.geom, -com.x(), -com.y(), -com.z());
+        c.body_id = b;
+        c.body = i;
+        c.sensor = body_sensor[i];
+        r.colliders.push_back(c);
+      }
+    }
+    const robot::HingeParams& hp = model.hinge;
+    r.joints.assign(nj, nullptr);
+    for (std::size_t ji = 0; ji < nj; ++ji) {
+      if (r.joint_group[ji] >= 0) continue;
+      const robot::JointSpec& js = model.joints[ji];
+      dJointID j = dJointCreateHinge(world, nullptr);
+      dJointAttach(j, r.bodies.at(js.child), r.bodies.at(js.parent));
+      const Vec3 a = torso_position + rot * js.anchor;
+      const Vec3 ax = rot * js.axis;
+      dJointSetHingeAnchor(j, a.x(), a.y(), a.z());
+      dJointSetHingeAxis(j, ax.x(), ax.y(), ax.z());
+      dJointSetHingeParam(j, dParamLoStop, js.min_angle);
+      dJointSetHingeParam(j, dParamHiStop, js.max_angle);
+      dJointSetHingeParam(j, dParamFMax, js.max_force);
+      dJointSetHingeParam(j, dParamVel, 0.0);
+      dJointSetHingeParam(j, dParamCFM, hp.cfm);
+      dJointSetHingeParam(j, dParamStopCFM, hp.stop_cfm);
+      dJointSetHingeParam(j, dParamStopERP, hp.stop_erp);
+      dJointSetHingeParam(j, dParamFudgeFactor, hp.fudge_factor);
+      dJointSetHingeParam(j, dParamBounce, hp.bounce);
+      r.joints[ji] = j;
+    }
+    for (const JointGroupPlan& plan : plans) {
+      JointGroup g;
+      g.plan = plan;
+      for (std::size_t ji : plan.joints) g.axes.push_back(model.joints[ji].axis);
+      g.parent = r.bodies[plan.parent];
+      g.child = r.bodies[plan.child];
+      const Vec3 a = torso_position + rot * model.joints[plan.joints[0]].anchor;
+      const int k = static_cast<int>(plan.joints.size());
+      if (k == 3) {
+        g.constraint = dJointCreateBall(world, nullptr);
+        dJointAttach(g.constraint, g.child, g.parent);
+        dJointSetBallAnchor(g.constraint, a.x(), a.y(), a.z());
+      } else {  // universal: axis 1 fixed in body 1 (the parent), axis 2 in body 2 (the child)
+        g.constraint = dJointCreateUniversal(world, nullptr);
+        dJointAttach(g.constraint, g.parent, g.child);
+        const Vec3 a1 = rot * g.axes[0], a2 = rot * g.axes[1];
+        dJointSetUniversalAnchor(g.constraint, a.x(), a.y(), a.z());
+        // Each axis setter measures the new axis against the other one (default x, y): go through an
+        // intermediate axis 1 so that no step sees two parallel axes.
+        const Vec3 via = std::abs(a2.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitZ();
+        dJointSetUniversalAxis1(g.constraint, via.x(), via.y(), via.z());
+        dJointSetUniversalAxis2(g.constraint, a2.x(), a2.y(), a2.z());
+        dJointSetUniversalAxis1(g.constraint, a1.x(), a1.y(), a1.z());
+      }
+      g.motor = dJointCreateAMotor(world, nullptr);
+      dJointAttach(g.motor, g.child, g.parent);  // body 1 = child, as the hinges
+      dJointSetAMotorMode(g.motor, dAMotorUser);
+      dJointSetAMotorNumAxes(g.motor, k);
+      for (int i = 0; i < k; ++i) {
+        const int o = dParamGroup * i;
+        dJointSetAMotorParam(g.motor, dParamStopERP + o, hp.stop_erp);
+        dJointSetAMotorParam(g.motor, dParamFudgeFactor + o, hp.fudge_factor);
+        dJointSetAMotorParam(g.motor, dParamBounce + o, hp.bounce);
+      }
+      r.groups.push_back(std::move(g));
+    }
+    for (JointGroup& g : r.groups) update_group_motor(r, g);
+  }
+
+  // Relative rotation of a group's two ends -> hinge angles (kept in g.angle).
+  static void update_angles(JointGroup& g) {
+    const Mat3 rp = to_mat(dBodyGetRotation(g.parent));
+    const Mat3 rc = to_mat(dBodyGetRotation(g.child));
+    double q[3] = {0, 0, 0};
+    group_angles(rp.transpose() * rc, g.axes, g.angle, q);
+    for (int i = 0; i < 3; ++i) g.angle[i] = q[i];
+  }
+
+  // Sets the group's motor rows for the coming step: along the dual basis b_j of the current hinge axes,
+  // scaled so that row j is hinge j's motor and stops (rate, torque bound, angle, CFM in hinge units).
+  static void update_group_motor(const Robot& r, JointGroup& g) {
+    update_angles(g);
+    const std::size_t k = g.axes.size();
+    Vec3 a[3], b[3];
+    group_world_axes(to_mat(dBodyGetRotation(g.parent)), g.axes, g.angle, a);
+    dual_basis(a, k, b);
+    const robot::HingeParams& hp = r.model.hinge;
+    for (std::size_t i = 0; i < k; ++i) {
+      const robot::JointSpec& js = r.model.joints[g.plan.joints[i]];
+      const double n = b[i].norm();
+      const Vec3 u = b[i] / n;
+      const int ii = static_cast<int>(i);
+      const int o = dParamGroup * ii;
+      dJointSetAMotorAxis(g.motor, ii, 0, u.x(), u.y(), u.z());
+      dJointSetAMotorAngle(g.motor, ii, g.angle[i] / n);
+      dJointSetAMotorParam(g.motor, dParamLoStop + o, -dInfinity);
+      dJointSetAMotorParam(g.motor, dParamHiStop + o, dInfinity);
+      dJointSetAMotorParam(g.motor, dParamLoStop + o, js.min_angle / n);
+      dJointSetAMotorParam(g.motor, dParamHiStop + o, js.max_angle / n);
+      dJointSetAMotorParam(g.motor, dParamVel + o, g.vel[i] / n);
+      dJointSetAMotorParam(g.motor, dParamFMax + o, js.max_force * n);
+      dJointSetAMotorParam(g.motor, dParamCFM + o, hp.cfm / (n * n));
+      dJointSetAMotorParam(g.motor, dParamStopCFM + o, hp.stop_cfm / (n * n));
+    }
+  }
+
+  // Hinge angle now, either mode (the group's cached angles only pick the branch).
+  static double hinge_angle(const Robot& r, std::size_t j) {
+    if (r.joint_group[j] < 0) return dJointGetHingeAngle(r.joints[j]);
+    const JointGroup& g = r.groups[static_cast<std::size_t>(r.joint_group[j])];
+    const Mat3 rp = to_mat(dBodyGetRotation(g.parent));
+    const Mat3 rc = to_mat(dBodyGetRotation(g.child));
+    double q[3] = {0, 0, 0};
+    group_angles(rp.transpose() * rc, g.axes, g.angle, q);
+    return q[r.joint_slot[j]];
+  }
+
+  // The model body's pose (its centre and orientation, world frame), either mode.
+  Eigen::Isometry3d frame_pose(const Robot& r, std::size_t i) const {
+    dBodyID b = r.bodies.at(i);
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    const Mat3 rb = to_mat(dBodyGetRotation(b));
+    t.translation() = to_vec(dBodyGetPosition(b)) + rb * r.frame_offset[i];
+    t.linear() = rb;
+    if (r.lumped_group[i] >= 0) {  // a lumped sphere turns with its hinges, not with its carrier
+      const JointGroup& g = r.groups[static_cast<std::size_t>(r.lumped_group[i])];
+      Mat3 m = to_mat(dBodyGetRotation(g.parent));
+      for (int s = 0; s <= r.lumped_slot[i]; ++s)
+        m = m * Eigen::AngleAxisd(g.angle[s], g.axes[static_cast<std::size_t>(s)]).toRotationMatrix();
+      t.linear() = m;
+    }
+    return t;
   }
 
   // --- the step ---------------------------------------------------------------------------------------
@@ -312,7 +556,8 @@ struct World::Impl {
     };
     drag(ball_body, spec.ball.linear_drag, spec.ball.angular_drag);
     for (auto& r : robots)
-      for (dBodyID b : r->bodies) drag(b, r->model.linear_drag, r->model.angular_drag);
+      for (std::size_t i = 0; i < r->ode_bodies.size(); ++i)
+        drag(r->ode_bodies[i], r->model.linear_drag * r->drag_scale[i], r->model.angular_drag * r->drag_scale[i]);
   }
 
   // Collides two geoms and creates up to max_contacts contact joints. c1 / c2 carry the robot side(s).
@@ -380,7 +625,7 @@ struct World::Impl {
         }
         r.awake = r.awake || body_awake(c.body_id);
       }
-      for (dBodyID b : r.bodies) r.awake = r.awake || body_awake(b);
+      for (dBodyID b : r.ode_bodies) r.awake = r.awake || body_awake(b);
     }
 
     for (std::size_t i = 0; i < robots.size(); ++i) {
@@ -458,8 +703,12 @@ struct World::Impl {
       dBodyID torso = r.bodies[0];
       const Mat3 rot = to_mat(dBodyGetRotation(torso));
       r.sensors.gyro = rot.transpose() * to_vec(dBodyGetAngularVel(torso));
+      for (JointGroup& g : r.groups) update_angles(g);
       for (std::size_t j = 0; j < r.joints.size(); ++j)
-        r.sensors.joint_angles[j] = dJointGetHingeAngle(r.joints[j]);
+        r.sensors.joint_angles[j] = r.joint_group[j] < 0
+                                        ? dJointGetHingeAngle(r.joints[j])
+                                        : r.groups[static_cast<std::size_t>(r.joint_group[j])]
+                                              .angle[r.joint_slot[j]];
       std::fill(r.force_sum.begin(), r.force_sum.end(), Vec3::Zero());
       std::fill(r.centre_sum.begin(), r.centre_sum.end(), Vec3::Zero());
       std::fill(r.force_weight.begin(), r.force_weight.end(), 0.0);
@@ -486,9 +735,9 @@ struct World::Impl {
           fr.center.setZero();
           continue;
         }
-        dBodyID b = r.bodies[r.model.force_sensors[s].body];
-        const Mat3 rot = to_mat(dBodyGetRotation(b));
-        const Vec3 p = to_vec(dBodyGetPosition(b));
+        const Eigen::Isometry3d frame = frame_pose(r, r.model.force_sensors[s].body);
+        const Mat3 rot = frame.linear();
+        const Vec3 p = frame.translation();
         const Vec3 centre = r.force_weight[s] > 0.0 ? Vec3(r.centre_sum[s] / r.force_weight[s]) : p;
         fr.force = rot.transpose() * r.force_sum[s];
         fr.center = rot.transpose() * (centre - p);
@@ -504,6 +753,8 @@ struct World::Impl {
     sample_accelerometers();
     apply_drag();
     collide_all(true);
+    for (auto& r : robots)
+      for (JointGroup& g : r->groups) update_group_motor(*r, g);
     timed_step(spec.physics.cycle);
     read_sensors();
     dJointGroupEmpty(contact_group);
@@ -517,7 +768,7 @@ struct World::Impl {
     dBodyID torso = r.bodies[0];
     const Vec3 p0 = to_vec(dBodyGetPosition(torso));
     const Mat3 delta = rot_new * to_mat(dBodyGetRotation(torso)).transpose();
-    for (dBodyID b : r.bodies) {
+    for (dBodyID b : r.ode_bodies) {
       const Vec3 bp = p + delta * (to_vec(dBodyGetPosition(b)) - p0);
       const Mat3 br = delta * to_mat(dBodyGetRotation(b));
       dMatrix3 R;
@@ -575,12 +826,14 @@ const robot::RobotModel& World::model(RobotId id) const { return impl_->robot(id
 bool World::set_joint_velocity(RobotId id, std::size_t joint, double rad_per_s) {
   Impl::Robot& r = impl_->robot(id);
   const robot::JointSpec& js = r.model.joints.at(joint);
-  dJointID j = r.joints[joint];
-  const double angle = dJointGetHingeAngle(j);
+  const double angle = Impl::hinge_angle(r, joint);
   // rcssserver3d quirk 2: a command arriving while the joint is at or beyond a stop is dropped.
   if (!(angle > js.min_angle && angle < js.max_angle)) return false;
   const double v = std::clamp(rad_per_s, -js.max_speed, js.max_speed);
-  dJointSetHingeParam(j, dParamVel, v);
+  if (r.joint_group[joint] < 0)
+    dJointSetHingeParam(r.joints[joint], dParamVel, v);
+  else  // applied to the group's motor rows before the next step
+    r.groups[static_cast<std::size_t>(r.joint_group[joint])].vel[r.joint_slot[joint]] = v;
   // Every accepted command wakes the joint's bodies, zero included: in stand.txt the agent sends 0 rad/s to
   // every joint each cycle and the robot never auto-disables (FRP in every percept for 10 s), while an idle
   // robot does fall asleep (a trainer pos then leaves it hanging, quirk 13).
@@ -597,7 +850,7 @@ void World::place_robot(RobotId id, const Eigen::Vector3d& torso_position, doubl
   Impl::Robot& r = impl_->robot(id);
   if (timing == MoveTiming::AfterAccelSample) impl_->remember_for_accelerometer(r);
   impl_->rigid_move(r, torso_position, yaw_rotation(yaw));
-  for (dBodyID b : r.bodies) dBodyEnable(b);
+  for (dBodyID b : r.ode_bodies) dBodyEnable(b);
 }
 
 void World::translate_robot(RobotId id, const Eigen::Vector3d& torso_position) {
@@ -606,12 +859,7 @@ void World::translate_robot(RobotId id, const Eigen::Vector3d& torso_position) {
 }
 
 Eigen::Isometry3d World::body_pose(RobotId id, std::size_t body) const {
-  const Impl::Robot& r = impl_->robot(id);
-  dBodyID b = r.bodies.at(body);
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = to_mat(dBodyGetRotation(b));
-  t.translation() = to_vec(dBodyGetPosition(b));
-  return t;
+  return impl_->frame_pose(impl_->robot(id), body);
 }
 
 Eigen::Isometry3d World::torso_pose(RobotId id) const { return body_pose(id, 0); }
@@ -621,13 +869,15 @@ Eigen::Vector3d World::torso_velocity(RobotId id) const {
 }
 
 bool World::robot_enabled(RobotId id) const {
-  for (dBodyID b : impl_->robot(id).bodies)
+  for (dBodyID b : impl_->robot(id).ode_bodies)
     if (dBodyIsEnabled(b)) return true;
   return false;
 }
 
 double World::joint_angle(RobotId id, std::size_t joint) const {
-  return dJointGetHingeAngle(impl_->robot(id).joints.at(joint));
+  const Impl::Robot& r = impl_->robot(id);
+  static_cast<void>(r.model.joints.at(joint));  // range check
+  return Impl::hinge_angle(r, joint);
 }
 
 const RobotSensors& World::sensors(RobotId id) const { return impl_->robot(id).sensors; }
