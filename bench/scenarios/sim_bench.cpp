@@ -1,6 +1,7 @@
 #include "bench/scenarios/sim_bench.hpp"
 
 #include <fmt/format.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <fstream>
@@ -106,7 +107,11 @@ bool SimBenchReport::all_targets_pass() const {
 
 MachineInfo machine_info() {
   MachineInfo m;
-  m.nproc = std::thread::hardware_concurrency();
+  // What `nproc` prints: the CPUs this process may run on (a container or taskset may allow fewer).
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  m.nproc = sched_getaffinity(0, sizeof set, &set) == 0 ? static_cast<unsigned>(CPU_COUNT(&set))
+                                                        : std::thread::hardware_concurrency();
   m.cpu = cpu_model();
   m.compiler = compiler();
   m.build_type = KICKLAB_BUILD_TYPE;
