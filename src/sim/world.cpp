@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <numbers>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -118,6 +119,14 @@ struct World::Impl {
     dBodyID parent = nullptr, child = nullptr;
     double angle[3] = {0, 0, 0};  // hinge angles as of the last update_angles()
     double vel[3] = {0, 0, 0};    // commanded hinge velocities (rad/s)
+    // Integration drift: ODE integrates the two end bodies' rotations separately, so even at exactly the
+    // solved rates the relative rotation picks up a second-order term (w_parent x w_rel dt^2 / 2) that can
+    // lie along another hinge of the group (a hinge chain puts it across its own axis, where the hinge rows
+    // correct it). Measured after each step against the solved rates and subtracted from the next step's
+    // motor targets, it keeps an undriven hinge of the group where it is (raj3 drifted 1.1 deg in joints.txt).
+    Vec3 dual[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // the dual basis used in the last step's motor rows
+    double start[3] = {0, 0, 0};  // hinge angles at the start of the last step
+    double drift[3] = {0, 0, 0};  // rad per step
   };
 
   struct Robot {
@@ -131,6 +140,7 @@ struct World::Impl {
     std::vector<dJointID> joints;     // per model joint: its hinge, or nullptr when in a group
     std::vector<int> joint_group, joint_slot;  // per model joint: group index and slot, or -1
     std::vector<JointGroup> groups;
+    double cycle = 0.02;  // the step length, for the groups' drift correction
     std::vector<Collider> colliders;
     Aabb aabb;           // union of the colliders', refreshed each collision pass
     bool awake = false;  // any body enabled, refreshed each collision pass
@@ -158,6 +168,9 @@ struct World::Impl {
   SimSpec spec;
   std::uint64_t seed = 0;
   dWorldID world = nullptr;
+  // ODE's default stepping "threading" is one process-wide job list: two worlds stepping in two threads
+  // corrupt it (assertion in ReleaseAJob, seen in WorldsInParallelThreads). Each world gets its own.
+  dThreadingImplementationID threading = nullptr;
   dJointGroupID contact_group = nullptr;
   dGeomID ground = nullptr;
   std::vector<dGeomID> obstacles;
@@ -178,6 +191,8 @@ struct World::Impl {
     ensure_ode_for_this_thread();
     const PhysicsSpec& ph = spec.physics;
     world = dWorldCreate();
+    threading = dThreadingAllocateSelfThreadedImplementation();
+    dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading), threading);
     dWorldSetGravity(world, ph.gravity.x(), ph.gravity.y(), ph.gravity.z());
     dWorldSetCFM(world, ph.world_cfm);
     dWorldSetERP(world, ph.world_erp);
@@ -219,7 +234,9 @@ struct World::Impl {
     for (dGeomID g : obstacles) dGeomDestroy(g);
     dGeomDestroy(ground);
     dJointGroupDestroy(contact_group);
+    dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
     dWorldDestroy(world);
+    dThreadingFreeImplementation(threading);
   }
 
   static void destroy_robot_bodies(Robot& r) {
@@ -251,6 +268,7 @@ struct World::Impl {
     r->id = next_id++;
     r->model = model;
     if (spec.physics.mode == PhysicsMode::Fast) {
+      r->cycle = spec.physics.cycle;
       build_reduced(*r, torso_position, yaw);
       finish_robot(*r);
       robots.push_back(std::move(r));
@@ -457,6 +475,13 @@ struct World::Impl {
     for (JointGroup& g : r.groups) update_group_motor(r, g);
   }
 
+  // After a step: the part of each hinge's change that its solved rate does not explain (see drift).
+  static void measure_drift(const Robot& r, JointGroup& g) {
+    const Vec3 w = to_vec(dBodyGetAngularVel(g.child)) - to_vec(dBodyGetAngularVel(g.parent));
+    for (std::size_t i = 0; i < g.axes.size(); ++i)
+      g.drift[i] = std::remainder(g.angle[i] - g.start[i], 2.0 * std::numbers::pi) - w.dot(g.dual[i]) * r.cycle;
+  }
+
   // Relative rotation of a group's two ends -> hinge angles (kept in g.angle).
   static void update_angles(JointGroup& g) {
     const Mat3 rp = to_mat(dBodyGetRotation(g.parent));
@@ -475,8 +500,11 @@ struct World::Impl {
     group_world_axes(to_mat(dBodyGetRotation(g.parent)), g.axes, g.angle, a);
     dual_basis(a, k, b);
     const robot::HingeParams& hp = r.model.hinge;
+    const double dt = r.cycle;
     for (std::size_t i = 0; i < k; ++i) {
       const robot::JointSpec& js = r.model.joints[g.plan.joints[i]];
+      g.dual[i] = b[i];
+      g.start[i] = g.angle[i];
       const double n = b[i].norm();
       const Vec3 u = b[i] / n;
       const int ii = static_cast<int>(i);
@@ -487,7 +515,7 @@ struct World::Impl {
       dJointSetAMotorParam(g.motor, dParamHiStop + o, dInfinity);
       dJointSetAMotorParam(g.motor, dParamLoStop + o, js.min_angle / n);
       dJointSetAMotorParam(g.motor, dParamHiStop + o, js.max_angle / n);
-      dJointSetAMotorParam(g.motor, dParamVel + o, g.vel[i] / n);
+      dJointSetAMotorParam(g.motor, dParamVel + o, (g.vel[i] - g.drift[i] / dt) / n);
       dJointSetAMotorParam(g.motor, dParamFMax + o, js.max_force * n);
       dJointSetAMotorParam(g.motor, dParamCFM + o, hp.cfm / (n * n));
       dJointSetAMotorParam(g.motor, dParamStopCFM + o, hp.stop_cfm / (n * n));
@@ -703,7 +731,10 @@ struct World::Impl {
       dBodyID torso = r.bodies[0];
       const Mat3 rot = to_mat(dBodyGetRotation(torso));
       r.sensors.gyro = rot.transpose() * to_vec(dBodyGetAngularVel(torso));
-      for (JointGroup& g : r.groups) update_angles(g);
+      for (JointGroup& g : r.groups) {
+        update_angles(g);
+        measure_drift(r, g);
+      }
       for (std::size_t j = 0; j < r.joints.size(); ++j)
         r.sensors.joint_angles[j] = r.joint_group[j] < 0
                                         ? dJointGetHingeAngle(r.joints[j])

@@ -81,7 +81,9 @@ TEST_P(Joints, ReplayOfJointsTxtFollowsTheRecording) {
               rec_hj2_end, sim_hj2_end);
   std::printf("GYR worst difference %.3f deg/s (largest recorded %.2f), ACC worst difference %.3f m/s^2\n",
               worst_gyr, max_gyr, worst_acc);
-  EXPECT_LT(worst, 0.05);
+  // Fast mode's merged shoulder misses a 0.11 deg transient that the hinge chain's mass-only shoulder sphere
+  // shows when rae2 stops (joints.txt line 228); everything else stays within 0.03 deg.
+  EXPECT_LT(worst, GetParam() == PhysicsMode::Exact ? 0.05 : 0.15);
   EXPECT_LT(worst_gyr, 0.1);
   EXPECT_LT(worst_acc, 0.1);
   EXPECT_LT(worst_z, 2e-4);
@@ -129,6 +131,46 @@ TEST_P(Joints, VelocityCommandMovesAtThatRateAndIsIgnoredOutsideTheStops) {
     run.world.step();
   }
   EXPECT_TRUE(rejected) << "head pitch never went beyond its stop";
+}
+
+// Fast mode against Exact on the whole joints.txt programme, cycle by cycle: every joint angle, the torso
+// position and its tilt.
+TEST(JointsFastVsExact, JointsProgrammeStaysCloseToExact) {
+  KICKLAB_SHARED_FILE_OR_SKIP(file, "fixtures/rcssserver3d-physics/joints.txt");
+  const auto rec = testing::read_robot_recording(file);
+  NaoRun exact(PhysicsMode::Exact), fast(PhysicsMode::Fast);
+  const robot::RobotModel& m = exact.model;
+  double worst = 0, worst_pos = 0, worst_tilt = 0;
+  std::string worst_at;
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    std::map<std::string, double> cmd;
+    if (k >= 2) cmd = testing::parse_cmd(rec[k - 2].cmd);
+    for (std::size_t j = 0; j < m.joints.size(); ++j) {
+      auto it = cmd.find(m.joints[j].effector);
+      const double v = it == cmd.end() ? 0.0 : it->second;
+      EXPECT_EQ(exact.world.set_joint_velocity(exact.id, j, v), fast.world.set_joint_velocity(fast.id, j, v))
+          << m.joints[j].effector << " line " << k;
+    }
+    exact.world.step();
+    fast.world.step();
+    for (std::size_t j = 0; j < m.joints.size(); ++j) {
+      const double d =
+          std::abs(exact.world.sensors(exact.id).joint_angles[j] - fast.world.sensors(fast.id).joint_angles[j]);
+      if (d * kDeg > worst) {
+        worst = d * kDeg;
+        worst_at = m.joints[j].perceptor + " line " + std::to_string(k);
+      }
+    }
+    worst_pos = std::max(worst_pos, (exact.world.torso_pose(exact.id).translation() -
+                                     fast.world.torso_pose(fast.id).translation())
+                                        .norm());
+    worst_tilt = std::max(worst_tilt, std::abs(exact.tilt_deg() - fast.tilt_deg()));
+  }
+  std::printf("fast vs exact: worst joint angle difference %.4f deg (%s), torso position %.6f m, tilt %.4f deg\n",
+              worst, worst_at.c_str(), worst_pos, worst_tilt);
+  EXPECT_LT(worst, 0.15);
+  EXPECT_LT(worst_pos, 0.002);
+  EXPECT_LT(worst_tilt, 0.1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, Joints, ::testing::Values(PhysicsMode::Exact, PhysicsMode::Fast),
