@@ -26,7 +26,8 @@ struct JointGroupPlan {
 };
 
 // Groups of 2 hinges with perpendicular axes, or 3 with the middle axis perpendicular to both others,
-// sharing one anchor through mass-only spheres centred on it. Hinges in no group stay hinges.
+// sharing one anchor through mass-only spheres centred on it (the ankle's, 5 mm apart, count as one: the
+// merged joint turns about the first hinge's anchor). Hinges in no group stay hinges.
 std::vector<JointGroupPlan> plan_joint_groups(const robot::RobotModel& model);
 
 // Hinge angles of a group from R = R_parent^T R_child = Rot(a0, q0) Rot(a1, q1) [Rot(a2, q2)], axes in the
