@@ -25,7 +25,7 @@ struct ContactSurface {
 
 enum class PhysicsMode {
   Exact,  // dWorldStep, one 20 ms step per cycle, as rcssserver3d
-  Fast,   // dWorldQuickStep (iterations and sub-steps below), chosen by measurement
+  Fast,   // dWorldStep on a reduced robot (merged joints, lumped mass-only parts), chosen by measurement
 };
 
 struct PhysicsSpec {
@@ -37,8 +37,10 @@ struct PhysicsSpec {
   bool auto_disable = true;
   int max_contacts = 4;  // per geom pair
   PhysicsMode mode = PhysicsMode::Exact;
-  int fast_iterations = 20;  // dWorldSetQuickStepNumIterations in Fast mode
-  int fast_substeps = 1;     // QuickSteps per cycle in Fast mode
+  // Unused: dWorldQuickStep was measured unable to hold a Nao (see timed_step in world.cpp); kept so that
+  // existing spec files still load.
+  int fast_iterations = 20;  // dWorldSetQuickStepNumIterations
+  int fast_substeps = 1;     // QuickSteps per cycle
 };
 
 struct BallSpec {

@@ -1,5 +1,6 @@
 // The physical world on ODE, set up and stepped as rcssserver3d 0.7.3 does (spec sections 1, 3, 4, 5):
-// drag before the step, collision, one dWorldStep of 20 ms, sensors after (Fast mode: see timed_step).
+// drag before the step, collision, one dWorldStep of 20 ms, sensors after. PhysicsMode::Fast builds each
+// robot with fewer bodies and rows (build_reduced, fast_joint_groups.hpp) and steps the same way.
 //
 // Collision is done pair by pair instead of through an ODE space: the scene is a handful of known kinds
 // (ground plane, a few static boxes, one ball, robots whose own parts never collide), so testing robot
@@ -712,13 +713,14 @@ struct World::Impl {
     }
   }
 
-  // Both modes use dWorldStep. Measured for PhysicsMode::Fast (one Nao standing, 2026-12): dWorldQuickStep
-  // cannot hold a Nao up. The mass-only parts (r = 0.01 spheres, inertia ~1e-6 kg m^2) against 10 N m motors
-  // make its SOR iteration diverge (NaN at 20-100 iterations, 1-4 sub-steps, any mu/CFM/slip); with their
-  // inertia inflated it no longer blows up, but the robot still sags at 1000 iterations (0.364 m instead of
-  // 0.384) while already 15x slower than dWorldStep. dWorldStep costs ~0.27 ms per Nao, 90% of it ODE's
-  // LCP (dSolveLCP); fewer contacts per pair (-0..30%) or unbounded motors (+23%) do not buy a mode worth
-  // having. So Fast is Exact until a better solver exists; fast_iterations / fast_substeps are unused.
+  // Both modes use dWorldStep; Fast mode's speed comes from its reduced robot (build_reduced: 72 joint rows
+  // instead of 132 per Nao, and ODE's LCP cost grows about with the cube of an island's rows). Measured
+  // 2026-12 on this machine, one core, standing Naos: Exact 1 Nao ~2400-3700 cycles/s, 22 Naos ~130-170;
+  // Fast 1 Nao ~8-11k, 22 Naos ~430-500 (tests/sim/speed_report_test.cpp prints both in one run).
+  // dWorldQuickStep, also on the reduced robot, cannot hold a Nao up: at 20-100 iterations, SOR w 0.5-1.3,
+  // it falls or blows up (the stiff 10 N m motors on light limbs, the 1e-8 joint CFM); at 20 iterations it
+  // would be 2.6x faster again. Step memory reservation policies measured no gain. fast_iterations and
+  // fast_substeps are therefore unused.
   void timed_step(double dt) {
     const auto t0 = std::chrono::steady_clock::now();
     dWorldStep(world, dt);

@@ -140,7 +140,7 @@ TEST(JointsFastVsExact, JointsProgrammeStaysCloseToExact) {
   const auto rec = testing::read_robot_recording(file);
   NaoRun exact(PhysicsMode::Exact), fast(PhysicsMode::Fast);
   const robot::RobotModel& m = exact.model;
-  double worst = 0, worst_pos = 0, worst_tilt = 0;
+  double worst = 0, worst_pos = 0, worst_tilt = 0, worst_body = 0, worst_body_rot = 0;
   std::string worst_at;
   for (std::size_t k = 0; k < rec.size(); ++k) {
     std::map<std::string, double> cmd;
@@ -165,10 +165,19 @@ TEST(JointsFastVsExact, JointsProgrammeStaysCloseToExact) {
                                      fast.world.torso_pose(fast.id).translation())
                                         .norm());
     worst_tilt = std::max(worst_tilt, std::abs(exact.tilt_deg() - fast.tilt_deg()));
+    for (std::size_t b = 0; b < m.bodies.size(); ++b) {  // lumped and offset bodies keep their model frames
+      const Eigen::Isometry3d e = exact.world.body_pose(exact.id, b), f = fast.world.body_pose(fast.id, b);
+      worst_body = std::max(worst_body, (e.translation() - f.translation()).norm());
+      worst_body_rot = std::max(worst_body_rot, (e.linear() - f.linear()).norm());
+    }
   }
   std::printf("fast vs exact: worst joint angle difference %.4f deg (%s), torso position %.6f m, tilt %.4f deg\n",
               worst, worst_at.c_str(), worst_pos, worst_tilt);
+  std::printf("fast vs exact: worst body position difference %.6f m, rotation (Frobenius) %.5f\n", worst_body,
+              worst_body_rot);
   EXPECT_LT(worst, 0.15);
+  EXPECT_LT(worst_body, 0.003);
+  EXPECT_LT(worst_body_rot, 0.01);
   EXPECT_LT(worst_pos, 0.002);
   EXPECT_LT(worst_tilt, 0.1);
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numbers>
 #include <thread>
 #include <vector>
@@ -105,10 +106,55 @@ TEST(WorldBehaviour, RemovedRobotIsGoneAndIdsAreNotReused) {
   EXPECT_THROW(run.world.sensors(run.id), std::out_of_range);
 }
 
-TEST(WorldBehaviour, WorldsInParallelThreadsGiveTheSameResultAsAlone) {
+class WorldModes : public ::testing::TestWithParam<PhysicsMode> {};
+
+// Same seed, same bytes, in both modes: every joint angle, sensor and body pose of two robots that walk
+// their joints and meet a ball, from two Worlds built alike.
+TEST_P(WorldModes, SameSeedGivesTheSameBytes) {
+  const robot::RobotModel model = robot::load_nao(0);
+  auto simulate = [&model](std::vector<double>* out) {
+    SimSpec spec = default_sim_spec();
+    spec.physics.mode = GetParam();
+    World w(spec, 11);
+    const RobotId a = w.add_robot(model, {-0.3, 0, 0.4}, 0.0);
+    const RobotId b = w.add_robot(model, {0.3, 0.05, 0.4}, std::numbers::pi);
+    w.set_ball_position({0, 0.3, 0.5});
+    for (int k = 0; k < 120; ++k) {
+      for (std::size_t j = 0; j < model.joints.size(); ++j) {
+        w.set_joint_velocity(a, j, k < 60 ? std::sin(0.1 * k + static_cast<double>(j)) : 0.0);
+        w.set_joint_velocity(b, j, k < 60 ? std::cos(0.07 * k + static_cast<double>(j)) : 0.0);
+      }
+      w.step();
+      for (RobotId id : {a, b}) {
+        const RobotSensors& s = w.sensors(id);
+        out->insert(out->end(), s.joint_angles.begin(), s.joint_angles.end());
+        for (int i = 0; i < 3; ++i) out->insert(out->end(), {s.gyro[i], s.accel[i]});
+        for (const ForceReading& f : s.forces) out->insert(out->end(), {f.force.x(), f.force.z(), f.center.y()});
+        for (std::size_t body = 0; body < model.bodies.size(); ++body) {
+          const Eigen::Isometry3d t = w.body_pose(id, body);
+          out->insert(out->end(), t.matrix().data(), t.matrix().data() + 16);
+        }
+      }
+      const Eigen::Vector3d ball = w.ball_position();
+      out->insert(out->end(), {ball.x(), ball.y(), ball.z()});
+    }
+  };
+  std::vector<double> first, second;
+  simulate(&first);
+  simulate(&second);
+  ASSERT_EQ(first.size(), second.size());
+  EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(double)), 0);
+  bool moved = false;  // the run is not trivially still
+  for (std::size_t i = 0; i < first.size() && !moved; ++i) moved = std::abs(first[i]) > 0.1;
+  EXPECT_TRUE(moved);
+}
+
+TEST_P(WorldModes, WorldsInParallelThreadsGiveTheSameResultAsAlone) {
   const robot::RobotModel model = robot::load_nao(0);
   auto simulate = [&model](Eigen::Vector3d* torso, Eigen::Vector3d* ball) {
-    World w(default_sim_spec(), 7);
+    SimSpec spec = default_sim_spec();
+    spec.physics.mode = GetParam();
+    World w(spec, 7);
     const RobotId id = w.add_robot(model, {-5, 0, 0.4}, 0.3);
     w.set_ball_position({0, 0, 1});
     for (int k = 0; k < 150; ++k) {
@@ -131,6 +177,11 @@ TEST(WorldBehaviour, WorldsInParallelThreadsGiveTheSameResultAsAlone) {
     EXPECT_EQ(ball[t], ball0) << "thread " << t;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Modes, WorldModes, ::testing::Values(PhysicsMode::Exact, PhysicsMode::Fast),
+                         [](const auto& info) {
+                           return info.param == PhysicsMode::Exact ? "Exact" : "Fast";
+                         });
 
 TEST(WorldBehaviour, OdeSecondsCountsTimeInsideTheStep) {
   NaoRun run;
