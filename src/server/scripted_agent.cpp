@@ -20,9 +20,12 @@ std::vector<std::string> nao_effectors(int type) {
 
 }  // namespace
 
-ScriptedAgent::ScriptedAgent(ScriptedAgentConfig config) : config_(std::move(config)) {
-  if (config_.effectors.empty()) config_.effectors = nao_effectors(config_.robot_type);
+ScriptedAgentConfig with_effectors(ScriptedAgentConfig c) {
+  if (c.effectors.empty()) c.effectors = nao_effectors(c.robot_type);
+  return c;
 }
+
+ScriptedAgent::ScriptedAgent(ScriptedAgentConfig config) : config_(with_effectors(std::move(config))) {}
 
 std::string ScriptedAgent::connect() { return scripted_scene(config_); }
 
@@ -91,7 +94,10 @@ std::vector<ScriptedAgentConfig> parse_inprocess_list(std::string_view list) {
     out[k].beam_x = -2.0 - 3.0 * static_cast<double>(in_team / 4);
     out[k].beam_y = -6.0 + 4.0 * static_cast<double>(in_team % 4);
   }
-  if (out.size() == 1) out[0].beam_x = -3.0, out[0].beam_y = 0.0;
+  if (out.size() == 1) {
+    out[0].beam_x = -3.0;
+    out[0].beam_y = 0.0;
+  }
   return out;
 }
 

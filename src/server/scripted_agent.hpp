@@ -37,6 +37,9 @@ class ScriptedAgent : public InProcessAgent {
   std::size_t perceptions_ = 0;
 };
 
+// The config with `effectors` filled in from the robot model when empty.
+ScriptedAgentConfig with_effectors(ScriptedAgentConfig c);
+
 // The messages a scripted agent sends, for clients that are not ScriptedAgent (TCP test clients).
 std::string scripted_scene(const ScriptedAgentConfig& c);
 std::string scripted_reply(const ScriptedAgentConfig& c, std::size_t perception_index);

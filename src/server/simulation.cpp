@@ -389,10 +389,32 @@ void Simulation::send_perceptions() {
   }
 }
 
+Eigen::Vector3d Simulation::build_position() const {
+  // rcssserver3d builds every robot at the same spot; agents that connect together then collide there
+  // before init moves them, which makes ODE's step explode (hundreds of deep contacts). kicklab builds a
+  // robot beside the spot while another robot occupies it: 1 m steps along x, alternating sides.
+  constexpr double kClearance = 0.8;
+  for (int k = 0; k < 64; ++k) {
+    const double dx = (k % 2 == 1 ? 1.0 : -1.0) * static_cast<double>((k + 1) / 2);
+    const Eigen::Vector3d p = kBuildPosition + Eigen::Vector3d(dx, 0.0, 0.0);
+    bool free = true;
+    for (const auto& o : agents_) {
+      if (!o->robot) continue;
+      const Eigen::Vector3d q = world_->torso_pose(*o->robot).translation();
+      if ((q - p).head<2>().norm() < kClearance) {
+        free = false;
+        break;
+      }
+    }
+    if (free) return p;
+  }
+  return kBuildPosition;
+}
+
 void Simulation::apply_scene(Agent& a, const protocol::SceneAction&) {
   if (a.robot) return;
   const robot::RobotModel& m = model(a.robot_type);
-  a.robot = world_->add_robot(m, kBuildPosition, 0.0);
+  a.robot = world_->add_robot(m, build_position(), 0.0);
   a.vision_rng = derived_rng(options_.seed, 1000 + a.id);
   if (spec_.vision.noise) {
     a.vision.emplace(spec_.vision, a.vision_rng);

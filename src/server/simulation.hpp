@@ -147,6 +147,7 @@ class Simulation {
   void send_perceptions();
   void pre_physics();
   void apply_scene(Agent& a, const protocol::SceneAction& scene);
+  Eigen::Vector3d build_position() const;
   void apply_init(Agent& a, const protocol::InitAction& init);
   void apply_beam(Agent& a, const protocol::BeamAction& beam);
   void remove_robot(Agent& a);

@@ -31,7 +31,7 @@ class RecordingAgent : public InProcessAgent {
  public:
   using Script = std::function<std::string(std::size_t, std::string_view)>;
   explicit RecordingAgent(ScriptedAgentConfig config = {}, Script script = {})
-      : config_(std::move(config)), script_(std::move(script)) {}
+      : config_(script ? std::move(config) : with_effectors(std::move(config))), script_(std::move(script)) {}
   std::string connect() override { return scene_.value_or(scripted_scene(config_)); }
   std::string act(std::string_view perception) override {
     perceptions.emplace_back(perception);
@@ -92,6 +92,8 @@ class TcpClient {
     }
   }
   bool closed() const { return closed_; }
+  std::uint16_t local_port() const { return socket_.local_endpoint().port(); }
+  std::string name() const { return "127.0.0.1:" + std::to_string(local_port()); }
   // Waits until the server closes the connection (reading and discarding frames); false on timeout.
   bool wait_closed(std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
