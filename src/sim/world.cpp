@@ -473,7 +473,10 @@ struct World::Impl {
       }
       r.groups.push_back(std::move(g));
     }
-    for (JointGroup& g : r.groups) update_group_motor(r, g);
+    for (JointGroup& g : r.groups) {
+      update_angles(g);
+      update_group_motor(r, g);
+    }
   }
 
   // After a step: the part of each hinge's change that its solved rate does not explain (see drift).
@@ -495,7 +498,6 @@ struct World::Impl {
   // Sets the group's motor rows for the coming step: along the dual basis b_j of the current hinge axes,
   // scaled so that row j is hinge j's motor and stops (rate, torque bound, angle, CFM in hinge units).
   static void update_group_motor(const Robot& r, JointGroup& g) {
-    update_angles(g);
     const std::size_t k = g.axes.size();
     Vec3 a[3], b[3];
     group_world_axes(to_mat(dBodyGetRotation(g.parent)), g.axes, g.angle, a);
@@ -523,15 +525,11 @@ struct World::Impl {
     }
   }
 
-  // Hinge angle now, either mode (the group's cached angles only pick the branch).
+  // Hinge angle now, either mode. A group's angles are refreshed after every step and at build; between
+  // steps only rigid moves happen, which keep them.
   static double hinge_angle(const Robot& r, std::size_t j) {
     if (r.joint_group[j] < 0) return dJointGetHingeAngle(r.joints[j]);
-    const JointGroup& g = r.groups[static_cast<std::size_t>(r.joint_group[j])];
-    const Mat3 rp = to_mat(dBodyGetRotation(g.parent));
-    const Mat3 rc = to_mat(dBodyGetRotation(g.child));
-    double q[3] = {0, 0, 0};
-    group_angles(rp.transpose() * rc, g.axes, g.angle, q);
-    return q[r.joint_slot[j]];
+    return r.groups[static_cast<std::size_t>(r.joint_group[j])].angle[r.joint_slot[j]];
   }
 
   // The model body's pose (its centre and orientation, world frame), either mode.
