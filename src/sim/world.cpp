@@ -128,6 +128,12 @@ struct World::Impl {
     Vec3 dual[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // the dual basis used in the last step's motor rows
     double start[3] = {0, 0, 0};  // hinge angles at the start of the last step
     double drift[3] = {0, 0, 0};  // rad per step
+    // Torque bounds (see fast_step): a motor row whose torque stays inside its bound solves the same
+    // without it, and ODE's LCP is much cheaper for unbounded rows.
+    bool unbounded[3] = {false, false, false};  // this step's row has FMax = infinity
+    double torque[3] = {0, 0, 0};               // hinge torque of the last step (N m)
+    Vec3 world_axis[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // hinge axes at the step's start
+    dJointFeedback feedback{};
   };
 
   struct Robot {
@@ -474,6 +480,7 @@ struct World::Impl {
       r.groups.push_back(std::move(g));
     }
     for (JointGroup& g : r.groups) {
+      dJointSetFeedback(g.motor, &g.feedback);  // the groups no longer move in memory
       update_angles(g);
       update_group_motor(r, g);
     }
@@ -497,6 +504,32 @@ struct World::Impl {
 
   // Sets the group's motor rows for the coming step: along the dual basis b_j of the current hinge axes,
   // scaled so that row j is hinge j's motor and stops (rate, torque bound, angle, CFM in hinge units).
+  // Which motor rows may go without their torque bound this step: not at a stop (ODE then applies FMax as
+  // an explicit torque) and well inside the bound in the last step.
+  static void plan_motor_bounds(const Robot& r, JointGroup& g) {
+    constexpr double kMargin = 0.8;
+    for (std::size_t i = 0; i < g.axes.size(); ++i) {
+      const robot::JointSpec& js = r.model.joints[g.plan.joints[i]];
+      const bool at_stop = g.angle[i] <= js.min_angle || g.angle[i] >= js.max_angle;
+      g.unbounded[i] = !at_stop && std::abs(g.torque[i]) < kMargin * js.max_force;
+    }
+  }
+
+  // After a step: each row's hinge torque; true when an unbounded row went beyond its bound (it is bounded
+  // again and the step must be redone).
+  static bool check_motor_bounds(const Robot& r, JointGroup& g) {
+    const Vec3 t = to_vec(g.feedback.t1);  // on body 1, the child: sum of row forces along the dual basis
+    bool exceeded = false;
+    for (std::size_t i = 0; i < g.axes.size(); ++i) {
+      g.torque[i] = t.dot(g.world_axis[i]);
+      if (g.unbounded[i] && std::abs(g.torque[i]) > r.model.joints[g.plan.joints[i]].max_force) {
+        g.unbounded[i] = false;
+        exceeded = true;
+      }
+    }
+    return exceeded;
+  }
+
   static void update_group_motor(const Robot& r, JointGroup& g) {
     const std::size_t k = g.axes.size();
     Vec3 a[3], b[3];
@@ -506,6 +539,7 @@ struct World::Impl {
     const double dt = r.cycle;
     for (std::size_t i = 0; i < k; ++i) {
       const robot::JointSpec& js = r.model.joints[g.plan.joints[i]];
+      g.world_axis[i] = a[i];
       g.dual[i] = b[i];
       g.start[i] = g.angle[i];
       const double n = b[i].norm();
@@ -519,7 +553,7 @@ struct World::Impl {
       dJointSetAMotorParam(g.motor, dParamLoStop + o, js.min_angle / n);
       dJointSetAMotorParam(g.motor, dParamHiStop + o, js.max_angle / n);
       dJointSetAMotorParam(g.motor, dParamVel + o, (g.vel[i] - g.drift[i] / dt) / n);
-      dJointSetAMotorParam(g.motor, dParamFMax + o, js.max_force * n);
+      dJointSetAMotorParam(g.motor, dParamFMax + o, g.unbounded[i] ? dInfinity : js.max_force * n);
       dJointSetAMotorParam(g.motor, dParamCFM + o, hp.cfm / (n * n));
       dJointSetAMotorParam(g.motor, dParamStopCFM + o, hp.stop_cfm / (n * n));
     }
@@ -725,6 +759,67 @@ struct World::Impl {
     ode_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
+  // Fast mode's step: the merged joints' motor rows go unbounded where their last torque was well inside
+  // the bound. If a row's torque then exceeds its bound, the whole world is put back as it was before the
+  // step (bodies' poses, velocities, force accumulators), that row is bounded and the step is redone, so
+  // the result is the bounded problem's solution either way.
+  void fast_step() {
+    for (auto& r : robots)
+      for (JointGroup& g : r->groups) plan_motor_bounds(*r, g);
+    save_bodies();
+    for (int attempt = 0;; ++attempt) {
+      for (auto& r : robots)
+        for (JointGroup& g : r->groups) update_group_motor(*r, g);
+      timed_step(spec.physics.cycle);
+      bool redo = false;
+      for (auto& r : robots)
+        for (JointGroup& g : r->groups) redo = check_motor_bounds(*r, g) || redo;
+      if (!redo) break;
+      ++fast_redos;
+      restore_bodies();
+    }
+  }
+
+  struct SavedBody {
+    dBodyID body = nullptr;
+    dReal pos[3], quat[4], vel[3], ang[3], force[3], torque[3];
+    bool enabled = false;
+  };
+  std::vector<SavedBody> saved;
+  std::size_t fast_redos = 0;  // steps redone with more bounded rows (a measure of the prediction)
+
+  void save_bodies() {
+    saved.clear();
+    auto save = [this](dBodyID b) {
+      SavedBody s;
+      s.body = b;
+      auto copy = [](const dReal* from, dReal* to, int n) { std::copy(from, from + n, to); };
+      copy(dBodyGetPosition(b), s.pos, 3);
+      copy(dBodyGetQuaternion(b), s.quat, 4);
+      copy(dBodyGetLinearVel(b), s.vel, 3);
+      copy(dBodyGetAngularVel(b), s.ang, 3);
+      copy(dBodyGetForce(b), s.force, 3);
+      copy(dBodyGetTorque(b), s.torque, 3);
+      s.enabled = dBodyIsEnabled(b) != 0;
+      saved.push_back(s);
+    };
+    save(ball_body);
+    for (auto& r : robots)
+      for (dBodyID b : r->ode_bodies) save(b);
+  }
+
+  void restore_bodies() {
+    for (const SavedBody& s : saved) {
+      dBodySetPosition(s.body, s.pos[0], s.pos[1], s.pos[2]);
+      dBodySetQuaternion(s.body, s.quat);
+      dBodySetLinearVel(s.body, s.vel[0], s.vel[1], s.vel[2]);
+      dBodySetAngularVel(s.body, s.ang[0], s.ang[1], s.ang[2]);
+      dBodySetForce(s.body, s.force[0], s.force[1], s.force[2]);
+      dBodySetTorque(s.body, s.torque[0], s.torque[1], s.torque[2]);
+      if (s.enabled && !dBodyIsEnabled(s.body)) dBodyEnable(s.body);
+    }
+  }
+
   void read_sensors() {
     for (auto& rp : robots) {
       Robot& r = *rp;
@@ -784,9 +879,10 @@ struct World::Impl {
     sample_accelerometers();
     apply_drag();
     collide_all(true);
-    for (auto& r : robots)
-      for (JointGroup& g : r->groups) update_group_motor(*r, g);
-    timed_step(spec.physics.cycle);
+    if (spec.physics.mode == PhysicsMode::Fast)
+      fast_step();
+    else
+      timed_step(spec.physics.cycle);
     read_sensors();
     dJointGroupEmpty(contact_group);
     time += spec.physics.cycle;
