@@ -49,6 +49,7 @@ void read_physics(TomlReader& r, PhysicsSpec& p) {
   if (p.fast_iterations < 1) r.fail("fast_iterations", "must be at least 1");
   r.get("fast_substeps", p.fast_substeps);
   if (p.fast_substeps < 1) r.fail("fast_substeps", "must be at least 1");
+  r.get("fast_unbounded_motors", p.fast_unbounded_motors);
 }
 
 void read_ball(TomlReader& r, BallSpec& b) {

@@ -41,6 +41,9 @@ struct PhysicsSpec {
   // existing spec files still load.
   int fast_iterations = 20;  // dWorldSetQuickStepNumIterations
   int fast_substeps = 1;     // QuickSteps per cycle
+  // Fast mode: the merged joints' motor rows drop their torque bound while the last step's torque was well
+  // inside it (the step is redone bounded if one overshoots). Same solution, cheaper LCP; off only to check.
+  bool fast_unbounded_motors = true;
 };
 
 struct BallSpec {

@@ -148,6 +148,7 @@ struct World::Impl {
     std::vector<int> joint_group, joint_slot;  // per model joint: group index and slot, or -1
     std::vector<JointGroup> groups;
     double cycle = 0.02;  // the step length, for the groups' drift correction
+    bool unbounded_motors = true;  // PhysicsSpec::fast_unbounded_motors
     std::vector<Collider> colliders;
     Aabb aabb;           // union of the colliders', refreshed each collision pass
     bool awake = false;  // any body enabled, refreshed each collision pass
@@ -276,6 +277,7 @@ struct World::Impl {
     r->model = model;
     if (spec.physics.mode == PhysicsMode::Fast) {
       r->cycle = spec.physics.cycle;
+      r->unbounded_motors = spec.physics.fast_unbounded_motors;
       build_reduced(*r, torso_position, yaw);
       finish_robot(*r);
       robots.push_back(std::move(r));
@@ -511,7 +513,7 @@ struct World::Impl {
     for (std::size_t i = 0; i < g.axes.size(); ++i) {
       const robot::JointSpec& js = r.model.joints[g.plan.joints[i]];
       const bool at_stop = g.angle[i] <= js.min_angle || g.angle[i] >= js.max_angle;
-      g.unbounded[i] = !at_stop && std::abs(g.torque[i]) < kMargin * js.max_force;
+      g.unbounded[i] = r.unbounded_motors && !at_stop && std::abs(g.torque[i]) < kMargin * js.max_force;
     }
   }
 

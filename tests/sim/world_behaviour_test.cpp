@@ -108,45 +108,63 @@ TEST(WorldBehaviour, RemovedRobotIsGoneAndIdsAreNotReused) {
 
 class WorldModes : public ::testing::TestWithParam<PhysicsMode> {};
 
-// Same seed, same bytes, in both modes: every joint angle, sensor and body pose of two robots that walk
-// their joints and meet a ball, from two Worlds built alike.
-TEST_P(WorldModes, SameSeedGivesTheSameBytes) {
+// Two robots that drive every joint, meet a ball and each other and fall: every joint angle, sensor and
+// body pose of every cycle, in one vector.
+std::vector<double> record_scuffle(const SimSpec& spec) {
   const robot::RobotModel model = robot::load_nao(0);
-  auto simulate = [&model](std::vector<double>* out) {
-    SimSpec spec = default_sim_spec();
-    spec.physics.mode = GetParam();
-    World w(spec, 11);
-    const RobotId a = w.add_robot(model, {-0.3, 0, 0.4}, 0.0);
-    const RobotId b = w.add_robot(model, {0.3, 0.05, 0.4}, std::numbers::pi);
-    w.set_ball_position({0, 0.3, 0.5});
-    for (int k = 0; k < 120; ++k) {
-      for (std::size_t j = 0; j < model.joints.size(); ++j) {
-        w.set_joint_velocity(a, j, k < 60 ? std::sin(0.1 * k + static_cast<double>(j)) : 0.0);
-        w.set_joint_velocity(b, j, k < 60 ? std::cos(0.07 * k + static_cast<double>(j)) : 0.0);
-      }
-      w.step();
-      for (RobotId id : {a, b}) {
-        const RobotSensors& s = w.sensors(id);
-        out->insert(out->end(), s.joint_angles.begin(), s.joint_angles.end());
-        for (int i = 0; i < 3; ++i) out->insert(out->end(), {s.gyro[i], s.accel[i]});
-        for (const ForceReading& f : s.forces) out->insert(out->end(), {f.force.x(), f.force.z(), f.center.y()});
-        for (std::size_t body = 0; body < model.bodies.size(); ++body) {
-          const Eigen::Isometry3d t = w.body_pose(id, body);
-          out->insert(out->end(), t.matrix().data(), t.matrix().data() + 16);
-        }
-      }
-      const Eigen::Vector3d ball = w.ball_position();
-      out->insert(out->end(), {ball.x(), ball.y(), ball.z()});
+  std::vector<double> out;
+  World w(spec, 11);
+  const RobotId a = w.add_robot(model, {-0.3, 0, 0.4}, 0.0);
+  const RobotId b = w.add_robot(model, {0.3, 0.05, 0.4}, std::numbers::pi);
+  w.set_ball_position({0, 0.3, 0.5});
+  for (int k = 0; k < 120; ++k) {
+    for (std::size_t j = 0; j < model.joints.size(); ++j) {
+      w.set_joint_velocity(a, j, k < 60 ? std::sin(0.1 * k + static_cast<double>(j)) : 0.0);
+      w.set_joint_velocity(b, j, k < 60 ? std::cos(0.07 * k + static_cast<double>(j)) : 0.0);
     }
-  };
-  std::vector<double> first, second;
-  simulate(&first);
-  simulate(&second);
+    w.step();
+    for (RobotId id : {a, b}) {
+      const RobotSensors& s = w.sensors(id);
+      out.insert(out.end(), s.joint_angles.begin(), s.joint_angles.end());
+      for (int i = 0; i < 3; ++i) out.insert(out.end(), {s.gyro[i], s.accel[i]});
+      for (const ForceReading& f : s.forces) out.insert(out.end(), {f.force.x(), f.force.z(), f.center.y()});
+      for (std::size_t body = 0; body < model.bodies.size(); ++body) {
+        const Eigen::Isometry3d t = w.body_pose(id, body);
+        out.insert(out.end(), t.matrix().data(), t.matrix().data() + 16);
+      }
+    }
+    const Eigen::Vector3d ball = w.ball_position();
+    out.insert(out.end(), {ball.x(), ball.y(), ball.z()});
+  }
+  return out;
+}
+
+// Same seed, same bytes, in both modes.
+TEST_P(WorldModes, SameSeedGivesTheSameBytes) {
+  SimSpec spec = default_sim_spec();
+  spec.physics.mode = GetParam();
+  const std::vector<double> first = record_scuffle(spec), second = record_scuffle(spec);
   ASSERT_EQ(first.size(), second.size());
   EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(double)), 0);
   bool moved = false;  // the run is not trivially still
   for (std::size_t i = 0; i < first.size() && !moved; ++i) moved = std::abs(first[i]) > 0.1;
   EXPECT_TRUE(moved);
+}
+
+// Fast mode's unbounded motor rows (PhysicsSpec::fast_unbounded_motors) give the bounded problem's
+// solution: the scuffle (where motors do hit their bounds and steps are redone) matches the always-bounded
+// run up to rounding.
+TEST(WorldBehaviour, FastUnboundedMotorsGiveTheBoundedSolution) {
+  SimSpec spec = default_sim_spec();
+  spec.physics.mode = PhysicsMode::Fast;
+  const std::vector<double> unbounded = record_scuffle(spec);
+  spec.physics.fast_unbounded_motors = false;
+  const std::vector<double> bounded = record_scuffle(spec);
+  ASSERT_EQ(unbounded.size(), bounded.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < bounded.size(); ++i) worst = std::max(worst, std::abs(unbounded[i] - bounded[i]));
+  std::printf("unbounded vs bounded motor rows: worst difference %.3g\n", worst);
+  EXPECT_LT(worst, 1e-6);
 }
 
 TEST_P(WorldModes, WorldsInParallelThreadsGiveTheSameResultAsAlone) {
