@@ -100,6 +100,10 @@ void group_world_axes(const Mat3& parent_rotation, const std::vector<Vec3>& a, c
 }
 
 void dual_basis(const Vec3* a, std::size_t k, Vec3* b) {
+  if (k == 1) {
+    b[0] = a[0] / a[0].squaredNorm();
+    return;
+  }
   if (k == 3) {
     Mat3 m;
     m << a[0], a[1], a[2];

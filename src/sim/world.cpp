@@ -361,7 +361,14 @@ struct World::Impl {
     const Mat3 rot = yaw_rotation(yaw);
     dMatrix3 R;
     to_ode(rot, R);
-    const std::vector<JointGroupPlan> plans = plan_joint_groups(model);
+    std::vector<JointGroupPlan> plans = plan_joint_groups(model);
+    // Every other hinge becomes a group of one: a hinge without motor or stops plus a one-axis angular
+    // motor carrying them (the same rows as ODE's powered hinge), so that its bound can go too (fast_step).
+    std::vector<bool> merged(nj, false);
+    for (const JointGroupPlan& p : plans)
+      for (std::size_t ji : p.joints) merged[ji] = true;
+    for (std::size_t ji = 0; ji < nj; ++ji)
+      if (!merged[ji]) plans.push_back({{ji}, model.joints[ji].parent, model.joints[ji].child, {}});
     r.bodies.assign(nb, nullptr);
     r.frame_offset.assign(nb, Vec3::Zero());
     r.lumped_group.assign(nb, -1);
@@ -424,27 +431,7 @@ struct World::Impl {
       }
     }
     const robot::HingeParams& hp = model.hinge;
-    r.joints.assign(nj, nullptr);
-    for (std::size_t ji = 0; ji < nj; ++ji) {
-      if (r.joint_group[ji] >= 0) continue;
-      const robot::JointSpec& js = model.joints[ji];
-      dJointID j = dJointCreateHinge(world, nullptr);
-      dJointAttach(j, r.bodies.at(js.child), r.bodies.at(js.parent));
-      const Vec3 a = torso_position + rot * js.anchor;
-      const Vec3 ax = rot * js.axis;
-      dJointSetHingeAnchor(j, a.x(), a.y(), a.z());
-      dJointSetHingeAxis(j, ax.x(), ax.y(), ax.z());
-      dJointSetHingeParam(j, dParamLoStop, js.min_angle);
-      dJointSetHingeParam(j, dParamHiStop, js.max_angle);
-      dJointSetHingeParam(j, dParamFMax, js.max_force);
-      dJointSetHingeParam(j, dParamVel, 0.0);
-      dJointSetHingeParam(j, dParamCFM, hp.cfm);
-      dJointSetHingeParam(j, dParamStopCFM, hp.stop_cfm);
-      dJointSetHingeParam(j, dParamStopERP, hp.stop_erp);
-      dJointSetHingeParam(j, dParamFudgeFactor, hp.fudge_factor);
-      dJointSetHingeParam(j, dParamBounce, hp.bounce);
-      r.joints[ji] = j;
-    }
+    r.joints.assign(nj, nullptr);  // no motor hinges: every joint is in a group
     for (const JointGroupPlan& plan : plans) {
       JointGroup g;
       g.plan = plan;
@@ -453,7 +440,13 @@ struct World::Impl {
       g.child = r.bodies[plan.child];
       const Vec3 a = torso_position + rot * model.joints[plan.joints[0]].anchor;
       const int k = static_cast<int>(plan.joints.size());
-      if (k == 3) {
+      if (k == 1) {
+        g.constraint = dJointCreateHinge(world, nullptr);
+        dJointAttach(g.constraint, g.child, g.parent);  // body1 = child, as the RSG files
+        const Vec3 ax = rot * g.axes[0];
+        dJointSetHingeAnchor(g.constraint, a.x(), a.y(), a.z());
+        dJointSetHingeAxis(g.constraint, ax.x(), ax.y(), ax.z());
+      } else if (k == 3) {
         g.constraint = dJointCreateBall(world, nullptr);
         dJointAttach(g.constraint, g.child, g.parent);
         dJointSetBallAnchor(g.constraint, a.x(), a.y(), a.z());
@@ -490,6 +483,7 @@ struct World::Impl {
 
   // After a step: the part of each hinge's change that its solved rate does not explain (see drift).
   static void measure_drift(const Robot& r, JointGroup& g) {
+    if (g.axes.size() == 1) return;  // a lone hinge's rows keep it, as in Exact
     const Vec3 w = to_vec(dBodyGetAngularVel(g.child)) - to_vec(dBodyGetAngularVel(g.parent));
     for (std::size_t i = 0; i < g.axes.size(); ++i)
       g.drift[i] = std::remainder(g.angle[i] - g.start[i], 2.0 * std::numbers::pi) - w.dot(g.dual[i]) * r.cycle;
@@ -497,6 +491,10 @@ struct World::Impl {
 
   // Relative rotation of a group's two ends -> hinge angles (kept in g.angle).
   static void update_angles(JointGroup& g) {
+    if (g.axes.size() == 1) {
+      g.angle[0] = dJointGetHingeAngle(g.constraint);
+      return;
+    }
     const Mat3 rp = to_mat(dBodyGetRotation(g.parent));
     const Mat3 rc = to_mat(dBodyGetRotation(g.child));
     double q[3] = {0, 0, 0};
