@@ -745,14 +745,16 @@ struct World::Impl {
     }
   }
 
-  // Both modes use dWorldStep; Fast mode's speed comes from its reduced robot (build_reduced: 72 joint rows
-  // instead of 132 per Nao, and ODE's LCP cost grows about with the cube of an island's rows). Measured
-  // 2026-12 on this machine, one core, standing Naos: Exact 1 Nao ~2400-3700 cycles/s, 22 Naos ~130-170;
-  // Fast 1 Nao ~8-11k, 22 Naos ~430-500 (tests/sim/speed_report_test.cpp prints both in one run).
-  // dWorldQuickStep, also on the reduced robot, cannot hold a Nao up: at 20-100 iterations, SOR w 0.5-1.3,
-  // it falls or blows up (the stiff 10 N m motors on light limbs, the 1e-8 joint CFM); at 20 iterations it
-  // would be 2.6x faster again. Step memory reservation policies measured no gain. fast_iterations and
-  // fast_substeps are therefore unused.
+  // Both modes use dWorldStep. Fast mode's speed comes from its reduced robot (build_reduced: 72 joint rows
+  // per Nao instead of 132, ODE's LCP cost growing about with the cube of an island's rows) and from its
+  // motor rows going unbounded while far from their bound (fast_step; dSolveLCP's cost is mostly the
+  // bounded rows it adds one by one). Measured 2026-12 on this machine, CPU time of one core, standing
+  // Naos (tests/sim/speed_report_test.cpp prints both modes in one run): Exact 1 Nao ~3,700 cycles/s,
+  // 22 Naos ~168; Fast ~16,000 and ~720 (reduced robot alone: ~11,000 and ~450).
+  // dWorldQuickStep, also on the reduced robot, cannot hold a Nao up: at 20-100 iterations and SOR w
+  // 0.5-1.3 it falls or blows up (stiff 10 N m motors on light limbs, 1e-8 joint CFM), though at 20
+  // iterations it would be 2.6x faster again. Step memory reservation policies measured no gain.
+  // fast_iterations and fast_substeps are therefore unused.
   void timed_step(double dt) {
     const auto t0 = std::chrono::steady_clock::now();
     dWorldStep(world, dt);
@@ -762,7 +764,9 @@ struct World::Impl {
   // Fast mode's step: the merged joints' motor rows go unbounded where their last torque was well inside
   // the bound. If a row's torque then exceeds its bound, the whole world is put back as it was before the
   // step (bodies' poses, velocities, force accumulators), that row is bounded and the step is redone, so
-  // the result is the bounded problem's solution either way.
+  // the result is the bounded problem's solution either way (an LCP solution strictly inside the bounds is
+  // the unbounded one; tests/sim/world_behaviour_test.cpp checks 1e-6 over a falling scuffle). A redo can
+  // only reset ODE's auto-disable count of a body the failed attempt put to sleep.
   void fast_step() {
     for (auto& r : robots)
       for (JointGroup& g : r->groups) plan_motor_bounds(*r, g);

@@ -97,9 +97,10 @@ class World {
   Eigen::Isometry3d ball_pose() const;
 
   // One cycle: accelerometer sample, drag, collision, dWorldStep, then the other sensors. PhysicsMode::Fast
-  // steps the same way, with each robot built from fewer ODE bodies and constraint rows (hinge chains that turn about
-  // one centre merged into one joint with per-hinge motors, mass-only spheres lumped; see
-  // fast_joint_groups.hpp): joint angles, stops, effector rules and body poses per model body as in Exact.
+  // steps the same way, with each robot built from fewer ODE bodies and constraint rows (hinge chains that
+  // turn about one centre merged into one joint with per-hinge motors, mass-only spheres lumped; see
+  // fast_joint_groups.hpp) and motor torque bounds dropped while far from them (redone if one overshoots):
+  // joint angles, stops, effector rules and body poses per model body as in Exact.
   void step();
   const std::vector<ContactEvent>& contacts() const;  // of the last step
 
