@@ -13,21 +13,22 @@
 // lift of the sleeping robot (FRP gone) at 79, the ball velocity in monitor frame 122. One exception:
 // (time 100), recorder cycle 80, shows at 137 (monitor frame 81), one frame early — the recorder's loop
 // slipped a frame there — so it is sent with the reply to 135.
-// Beam noise: the recording ran with rcssserver3d's default beam noise and vision noise; kicklab runs with
-// both off, so positions (and See values) may differ by the beam noise (a few cm), which the tolerances
-// below allow for.
+// Noise: the recording ran with rcssserver3d's default beam noise (+-0.05 m, +-10 deg) and vision noise.
+// kicklab runs with both off and is sent the beam as rcssserver3d realized it, read from the monitor frame
+// after it ((beam -3 0 0) became x -3.00442, y -0.02252, rot 7.988 deg), so the See differences left are
+// rcssserver3d's vision noise.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "protocol/monitor_decoder.hpp"
 #include "replay_harness.hpp"
@@ -100,7 +101,8 @@ class AgentSessionReplay : public ::testing::Test {
     if (!session_) GTEST_SKIP() << "shared fixtures/rcssserver3d not found (KICKLAB_SHARED_DIR); skipping";
   }
   static void run(const std::filesystem::path& msgs_file, const std::filesystem::path& sent_file,
-                  const std::filesystem::path& cmds_file, const std::filesystem::path& monitor_file, Session& s);
+                  const std::filesystem::path& cmds_file, const std::filesystem::path& monitor_file,
+                  Session& s);
   static const std::vector<protocol::Perception>& ours() { return session_->ours; }
   static const std::vector<protocol::Perception>& theirs() { return session_->theirs; }
   static std::size_t n() { return std::min(ours().size(), theirs().size()); }
@@ -110,8 +112,8 @@ class AgentSessionReplay : public ::testing::Test {
 Session* AgentSessionReplay::session_ = nullptr;
 
 void AgentSessionReplay::run(const std::filesystem::path& msgs_file, const std::filesystem::path& sent_file,
-                             const std::filesystem::path& cmds_file, const std::filesystem::path& monitor_file,
-                             Session& s) {
+                             const std::filesystem::path& cmds_file,
+                             const std::filesystem::path& monitor_file, Session& s) {
   const auto recorded = read_lines(msgs_file);
   const auto sent = read_lines(sent_file);
   const auto commands = read_trainer_commands(cmds_file);
@@ -160,7 +162,8 @@ TEST_F(AgentSessionReplay, EveryRecordedPerceptionGetsOneFromKicklabOneCycleApar
   const auto theirs_step = max_error(1, n(), [](std::size_t k) {
     return std::optional<double>(*theirs()[k].time - *theirs()[k - 1].time - 0.02);
   });
-  std::cout << "time step - 0.02: kicklab " << ours_step.text() << ", rcssserver3d " << theirs_step.text() << "\n";
+  std::cout << "time step - 0.02: kicklab " << ours_step.text() << ", rcssserver3d " << theirs_step.text()
+            << "\n";
   EXPECT_LT(ours_step.value, 1e-9);
   EXPECT_LT(theirs_step.value, 1e-9);
 }
@@ -170,7 +173,8 @@ TEST_F(AgentSessionReplay, ItemKindsAndJointNamesAreTheSameInEveryPerception) {
   for (std::size_t k = 0; k < n(); ++k) {
     const auto a = structure_without_forces(ours()[k]);
     const auto b = structure_without_forces(theirs()[k]);
-    if (a != b && ++bad <= 3) ADD_FAILURE() << "perception " << k << "\n ours:   " << join(a) << "\n theirs: " << join(b);
+    if (a != b && ++bad <= 3)
+      ADD_FAILURE() << "perception " << k << "\n ours:   " << join(a) << "\n theirs: " << join(b);
   }
   EXPECT_EQ(bad, 0u);
 }
@@ -246,7 +250,8 @@ std::optional<double> force_error(std::size_t k, const std::vector<protocol::Per
                                   const std::vector<protocol::Perception>& b) {
   std::optional<double> worst;
   for (const auto& f : b[k].forces) {
-    if (const auto* g = a[k].force(f.name)) worst = std::max(worst.value_or(0.0), std::abs(g->force.norm() - f.force.norm()));
+    if (const auto* g = a[k].force(f.name))
+      worst = std::max(worst.value_or(0.0), std::abs(g->force.norm() - f.force.norm()));
   }
   return worst;
 }
@@ -312,8 +317,8 @@ TEST_F(AgentSessionReplay, TrainerMoveLeavesTheSleepingRobotHanging) {
   const auto g = max_error(kTrainerMove, n(), [&](std::size_t k) { return gyro_error(k, a, b); });
   std::size_t frp = 0;
   for (std::size_t k = kTrainerMove; k < n(); ++k) frp += feet(a[k]) != feet(b[k]) ? 1 : 0;
-  std::cout << "after the trainer move: ACC error " << c.text() << ", GYR error " << g.text() << ", FRP presence differs on "
-            << frp << " perceptions\n";
+  std::cout << "after the trainer move: ACC error " << c.text() << ", GYR error " << g.text()
+            << ", FRP presence differs on " << frp << " perceptions\n";
   EXPECT_LE(c.value, 0.015);
   EXPECT_LE(g.value, 0.015);
   EXPECT_EQ(frp, 0u);
@@ -354,11 +359,11 @@ TEST_F(AgentSessionReplay, SeeListsTheSameObjectsAtTheSameDistances) {
     }
   }
   std::cout << sees << " See: landmark distance error [m] " << dist.text() << " (mean |e| "
-            << (count ? sum_abs / static_cast<double>(count) : 0.0) << "), relative " << rel.text() << ", theta [deg] "
-            << theta.text() << ", ball distance [m] " << ball.text() << "\n";
+            << (count ? sum_abs / static_cast<double>(count) : 0.0) << "), relative " << rel.text()
+            << ", theta [deg] " << theta.text() << ", ball distance [m] " << ball.text() << "\n";
   EXPECT_EQ(sees, 117u);
   EXPECT_GT(count, 300u);
-  EXPECT_LE(dist.value, 0.1);   // 4 sigma at 20 m plus the calibration offset
+  EXPECT_LE(dist.value, 0.1);  // 4 sigma at 20 m plus the calibration offset
   EXPECT_LE(rel.value, 0.005);
   EXPECT_LE(sum_abs / static_cast<double>(count), 0.02);
   EXPECT_LE(theta.value, 0.6);  // 4 sigma

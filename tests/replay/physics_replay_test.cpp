@@ -6,6 +6,8 @@
 // cycle: "applied to the state at T+0.02") and the 22 hinge velocities. Every column is compared: hinge
 // angles, GYR, ACC, FRP centre and force per foot, game time, and on every 2nd line the monitor's torso
 // position and rotation against World::torso_pose of the state the percept describes.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
@@ -13,8 +15,6 @@
 #include <map>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "robot_recording.hpp"
 #include "shared_dir.hpp"
@@ -89,7 +89,8 @@ ColumnErrors replay_robot_recording(const std::filesystem::path& file) {
     }
     for (const char* foot : {"rf", "lf"}) {
       const std::string key = std::string(foot) + "_fz";
-      if ((row.values.count(key) != 0) != (ours.count(key) != 0)) out.frp_presence_differs.push_back(static_cast<long>(i));
+      if ((row.values.count(key) != 0) != (ours.count(key) != 0))
+        out.frp_presence_differs.push_back(static_cast<long>(i));
     }
     if (!row.trainer.empty()) rp.sim.receive_trainer(row.trainer);
     rp.sim.receive(id, hinge_reply(row.cmd));
@@ -106,7 +107,8 @@ const ColumnErrors& replayed(const std::filesystem::path& file) {
 }
 
 void print(const std::string& title, const ColumnErrors& e) {
-  std::cout << title << ": " << e.rows << " percepts, " << e.pose_rows << " with a monitor pose; max |error| per column"
+  std::cout << title << ": " << e.rows << " percepts, " << e.pose_rows
+            << " with a monitor pose; max |error| per column"
             << " (at percept):\n";
   int n = 0;
   for (const auto& [name, err] : e.by_column) {
@@ -177,7 +179,8 @@ TEST(PhysicsReplay, JointProgramMatchesJointsTxtInEveryColumn) {
 // PlayOn frame (2.5e-4 m too low, converging to the same 0.0402764 rest after 14 frames). The fix: decide
 // the pin by the play mode at the end of the previous cycle.
 TEST(PhysicsReplay, BallIsReleasedOnTheSameStepAsRecorded) {
-  for (const char* name : {"fixtures/rcssserver3d-physics/stand.txt", "fixtures/rcssserver3d-physics/joints.txt"}) {
+  for (const char* name :
+       {"fixtures/rcssserver3d-physics/stand.txt", "fixtures/rcssserver3d-physics/joints.txt"}) {
     KICKLAB_SHARED_FILE_OR_SKIP(file, name);
     const ColumnErrors& e = replayed(file);
     EXPECT_LE(e.worst("ball_"), 1e-6) << name << ": ball z " << e.by_column.at("ball_z").text();

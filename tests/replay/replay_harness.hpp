@@ -11,13 +11,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "protocol/perception.hpp"
 #include "server/simulation.hpp"
@@ -54,15 +53,33 @@ inline std::vector<std::string> structure(const protocol::Perception& p) {
   std::size_t f = 0;
   for (const auto kind : p.order) {
     switch (kind) {
-      case protocol::PerceptKind::Time: out.emplace_back("time"); break;
-      case protocol::PerceptKind::GameState: out.emplace_back("GS"); break;
-      case protocol::PerceptKind::Hear: out.emplace_back("hear"); break;
-      case protocol::PerceptKind::Gyro: out.emplace_back("GYR"); break;
-      case protocol::PerceptKind::Accel: out.emplace_back("ACC"); break;
-      case protocol::PerceptKind::Joint: out.push_back("HJ:" + p.joints.at(j++).name); break;
-      case protocol::PerceptKind::Force: out.push_back("FRP:" + p.forces.at(f++).name); break;
-      case protocol::PerceptKind::See: out.emplace_back("See"); break;
-      case protocol::PerceptKind::Unknown: out.emplace_back("?"); break;
+      case protocol::PerceptKind::Time:
+        out.emplace_back("time");
+        break;
+      case protocol::PerceptKind::GameState:
+        out.emplace_back("GS");
+        break;
+      case protocol::PerceptKind::Hear:
+        out.emplace_back("hear");
+        break;
+      case protocol::PerceptKind::Gyro:
+        out.emplace_back("GYR");
+        break;
+      case protocol::PerceptKind::Accel:
+        out.emplace_back("ACC");
+        break;
+      case protocol::PerceptKind::Joint:
+        out.push_back("HJ:" + p.joints.at(j++).name);
+        break;
+      case protocol::PerceptKind::Force:
+        out.push_back("FRP:" + p.forces.at(f++).name);
+        break;
+      case protocol::PerceptKind::See:
+        out.emplace_back("See");
+        break;
+      case protocol::PerceptKind::Unknown:
+        out.emplace_back("?");
+        break;
     }
   }
   return out;
@@ -133,6 +150,8 @@ class Replay {
   Eigen::Vector3d ball_before = Eigen::Vector3d::Zero();
 };
 
-inline bool is_landmark(const std::string& name) { return name.size() == 3 && (name[0] == 'F' || name[0] == 'G'); }
+inline bool is_landmark(const std::string& name) {
+  return name.size() == 3 && (name[0] == 'F' || name[0] == 'G');
+}
 
 }  // namespace kicklab::replay

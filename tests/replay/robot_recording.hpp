@@ -1,7 +1,8 @@
 #pragma once
-// Reader for the "robot format" recordings of ../shared/fixtures/rcssserver3d-physics (stand.txt, joints.txt):
-// one line per percept, columns named by the "# columns:" header, "-" where a value is absent; the last two
-// columns are the agent's non-zero effector values ("rle3=0.5,...") and the trainer string ("_" = space).
+// Reader for the "robot format" recordings of ../shared/fixtures/rcssserver3d-physics (stand.txt,
+// joints.txt): one line per percept, columns named by the "# columns:" header, "-" where a value is absent;
+// the last two columns are the agent's non-zero effector values ("rle3=0.5,...") and the trainer string ("_"
+// = space).
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -50,8 +51,8 @@ inline RobotRecording read_robot_recording(const std::filesystem::path& file) {
     std::string f;
     while (s >> f) fields.push_back(f);
     if (fields.size() != names.size()) {
-      throw std::runtime_error(file.string() + ": a line has " + std::to_string(fields.size()) + " fields, not " +
-                               std::to_string(names.size()));
+      throw std::runtime_error(file.string() + ": a line has " + std::to_string(fields.size()) +
+                               " fields, not " + std::to_string(names.size()));
     }
     RobotRecording::Row row;
     for (std::size_t c = 0; c < names.size(); ++c) {
@@ -85,7 +86,8 @@ inline RobotRecording read_robot_recording(const std::filesystem::path& file) {
 
 // The values of one kicklab perception (and the torso pose of the state it describes) under the recording's
 // column names: hinge angles by perceptor name, gyr_x.., acc_x.., rf_cx.., rf_fx.., torso_x.., R11...
-inline std::map<std::string, double> robot_columns(const protocol::Perception& p, const Eigen::Isometry3d& torso,
+inline std::map<std::string, double> robot_columns(const protocol::Perception& p,
+                                                   const Eigen::Isometry3d& torso,
                                                    const Eigen::Vector3d& ball, bool with_pose) {
   std::map<std::string, double> v;
   for (const auto& j : p.joints) v[j.name] = j.angle_deg;

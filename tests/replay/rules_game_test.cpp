@@ -16,6 +16,8 @@
 // trainer command c of rules_cmds.json first shows in the perception stamped 0.62 + 0.04 c (PlayOn c = 40
 // at 2.22, PlayOn c = 150 at 6.62, kickOff c = 230 at 9.82), so it goes with T1's reply to perception
 // 2c - 33 (T1's perception k is stamped 1.24 + 0.02 k).
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -27,8 +29,6 @@
 #include <string>
 #include <tuple>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "protocol/monitor_decoder.hpp"
 #include "replay_harness.hpp"
@@ -291,8 +291,9 @@ void print(const std::string& who, const Diff& d) {
   std::cout << who << ": " << d.compared << " perceptions; structure " << d.structure << list(d.structure_at)
             << "; See presence " << d.see_presence << "; GS " << d.gs << list(d.gs_at) << "; hear " << d.hear
             << list(d.hear_at) << "; FRP presence " << d.frp_presence << list(d.frp_at) << "; See names "
-            << d.see_names << list(d.see_names_at) << "\n  joint " << d.joint.text() << ", GYR " << d.gyro.text()
-            << ", ACC " << d.accel.text() << ", landmark distance " << d.landmark.text() << "\n";
+            << d.see_names << list(d.see_names_at) << "\n  joint " << d.joint.text() << ", GYR "
+            << d.gyro.text() << ", ACC " << d.accel.text() << ", landmark distance " << d.landmark.text()
+            << "\n";
 }
 
 }  // namespace
@@ -317,10 +318,10 @@ class RulesGameReplay : public ::testing::Test {
 Game* RulesGameReplay::game_ = nullptr;
 
 // Perception indices (T1's; T2's are 3 lower, O1's 8 lower: they joined 0.06 s and 0.16 s later).
-constexpr std::size_t kT1Goal = 81;      // Goal_Left: rcssserver3d's automatic referee (the next issue's)
+constexpr std::size_t kT1Goal = 81;  // Goal_Left: rcssserver3d's automatic referee (the next issue's)
 constexpr std::size_t kT2Offset = 3;
 constexpr std::size_t kO1Offset = 8;
-constexpr std::size_t kO1Repos = 401;    // (repos (unum 1)(team Right)) lifts the sleeping O1 to z = 1.0
+constexpr std::size_t kO1Repos = 401;        // (repos (unum 1)(team Right)) lifts the sleeping O1 to z = 1.0
 constexpr std::size_t kT2FirstRepeat = 396;  // T2's own index: after (kill (unum 2)(team Left)) (T1 399)
                                              // it gets its last perception (395, stamped 9.20) again
 
@@ -328,7 +329,8 @@ TEST_F(RulesGameReplay, EveryAgentGetsEveryPerceptionWithTheRecordedStructure) {
   EXPECT_EQ(game_->t1.ours.size(), 560u);
   EXPECT_EQ(game_->t2.ours.size(), 560u - kT2Offset);
   EXPECT_EQ(game_->o1.ours.size(), 560u - kO1Offset);
-  for (const auto& [name, run] : {std::pair{"T1", &game_->t1}, std::pair{"T2", &game_->t2}, std::pair{"O1", &game_->o1}}) {
+  for (const auto& [name, run] :
+       {std::pair{"T1", &game_->t1}, std::pair{"T2", &game_->t2}, std::pair{"O1", &game_->o1}}) {
     const Diff d = compare(*run, 0, 10000);
     print(name, d);
     EXPECT_GT(d.compared, 550u) << name;
@@ -341,9 +343,9 @@ TEST_F(RulesGameReplay, EveryAgentGetsEveryPerceptionWithTheRecordedStructure) {
 TEST_F(RulesGameReplay, GameStateMatchesUntilTheGoalAndGameTimeThroughout) {
   // rcssserver3d's automatic referee (goal, goal pause, KickOff_Right) belongs to the next issue: play mode
   // and score are compared up to the goal and again from the trainer's PlayOn (T1 269) for the mode.
-  for (const auto& [name, run, offset] : {std::tuple{"T1", &game_->t1, std::size_t{0}},
-                                         std::tuple{"T2", &game_->t2, kT2Offset},
-                                         std::tuple{"O1", &game_->o1, kO1Offset}}) {
+  for (const auto& [name, run, offset] :
+       {std::tuple{"T1", &game_->t1, std::size_t{0}}, std::tuple{"T2", &game_->t2, kT2Offset},
+        std::tuple{"O1", &game_->o1, kO1Offset}}) {
     const Diff before = compare(*run, 0, kT1Goal - offset);
     EXPECT_EQ(before.gs, 0u) << name << list(before.gs_at);
     const std::size_t end = std::min(run->ours.size(), run->theirs.size());
@@ -352,7 +354,8 @@ TEST_F(RulesGameReplay, GameStateMatchesUntilTheGoalAndGameTimeThroughout) {
       EXPECT_NEAR(run->ours[k].game_state->game_time, run->theirs[k].game_state->game_time, 0.005)
           << name << " " << k;
       if (k + offset >= 269) {
-        EXPECT_EQ(run->ours[k].game_state->play_mode, run->theirs[k].game_state->play_mode) << name << " " << k;
+        EXPECT_EQ(run->ours[k].game_state->play_mode, run->theirs[k].game_state->play_mode)
+            << name << " " << k;
       }
     }
   }
@@ -361,12 +364,12 @@ TEST_F(RulesGameReplay, GameStateMatchesUntilTheGoalAndGameTimeThroughout) {
 TEST_F(RulesGameReplay, JointsGyroAndAccelMatchForEveryAgent) {
   // ACC from perception 5 (the init/beam ACC timing is a known difference, agent_session_test.cpp); O1 until
   // the repos (a known difference, below).
-  for (const auto& [name, run, to] : {std::tuple{"T1", &game_->t1, std::size_t{10000}},
-                                     std::tuple{"T2", &game_->t2, kT2FirstRepeat},
-                                     std::tuple{"O1", &game_->o1, kO1Repos}}) {
+  for (const auto& [name, run, to] :
+       {std::tuple{"T1", &game_->t1, std::size_t{10000}}, std::tuple{"T2", &game_->t2, kT2FirstRepeat},
+        std::tuple{"O1", &game_->o1, kO1Repos}}) {
     const Diff d = compare(*run, 5, to);
-    std::cout << name << " from 5: joint " << d.joint.text() << ", GYR " << d.gyro.text() << ", ACC " << d.accel.text()
-              << "\n";
+    std::cout << name << " from 5: joint " << d.joint.text() << ", GYR " << d.gyro.text() << ", ACC "
+              << d.accel.text() << "\n";
     EXPECT_LE(d.joint.value, 0.015) << name;
     EXPECT_LE(d.gyro.value, 0.015) << name;
     EXPECT_LE(d.accel.value, 0.03) << name;
@@ -374,9 +377,9 @@ TEST_F(RulesGameReplay, JointsGyroAndAccelMatchForEveryAgent) {
 }
 
 TEST_F(RulesGameReplay, SeeListsTheSamePlayersAndObjectsUntilTheGoal) {
-  for (const auto& [name, run, offset] : {std::tuple{"T1", &game_->t1, std::size_t{0}},
-                                         std::tuple{"T2", &game_->t2, kT2Offset},
-                                         std::tuple{"O1", &game_->o1, kO1Offset}}) {
+  for (const auto& [name, run, offset] :
+       {std::tuple{"T1", &game_->t1, std::size_t{0}}, std::tuple{"T2", &game_->t2, kT2Offset},
+        std::tuple{"O1", &game_->o1, kO1Offset}}) {
     const Diff d = compare(*run, 0, kT1Goal - offset);
     const Diff all = compare(*run, 0, 10000);
     std::cout << name << ": before the goal See name sets differ " << d.see_names << ", landmark distance "
@@ -405,7 +408,8 @@ TEST_F(RulesGameReplay, AKilledAgentGetsItsLastPerceptionAgainAndAgain) {
 // perception before the kill, O1 until its Goal_Left beam lifted it); kicklab drops FRP once they sleep
 // (T1 from perception 23).
 TEST_F(RulesGameReplay, FootForcesOnTheSameCyclesForEveryAgent) {
-  for (const auto& [name, run] : {std::pair{"T1", &game_->t1}, std::pair{"T2", &game_->t2}, std::pair{"O1", &game_->o1}}) {
+  for (const auto& [name, run] :
+       {std::pair{"T1", &game_->t1}, std::pair{"T2", &game_->t2}, std::pair{"O1", &game_->o1}}) {
     const Diff d = compare(*run, 0, name == std::string("O1") ? kO1Repos : 10000);
     EXPECT_EQ(d.frp_presence, 0u) << name << " first at" << list(d.frp_at);
   }
@@ -416,8 +420,8 @@ TEST_F(RulesGameReplay, FootForcesOnTheSameCyclesForEveryAgent) {
 // kicklab's robot falls 0.6 m and lands (ACC 0.01 from 402, 233.79 at 420, FRP from 419).
 TEST_F(RulesGameReplay, ReposLeavesTheSleepingRobotHanging) {
   const Diff d = compare(game_->o1, kO1Repos, 10000);
-  std::cout << "O1 after repos: ACC " << d.accel.text() << ", GYR " << d.gyro.text() << ", FRP presence differs "
-            << d.frp_presence << "\n";
+  std::cout << "O1 after repos: ACC " << d.accel.text() << ", GYR " << d.gyro.text()
+            << ", FRP presence differs " << d.frp_presence << "\n";
   EXPECT_LE(d.accel.value, 0.03);
   EXPECT_LE(d.gyro.value, 0.015);
   EXPECT_EQ(d.frp_presence, 0u);

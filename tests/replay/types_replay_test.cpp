@@ -1,15 +1,18 @@
 // Acceptance test of issue 2 item 1 for every robot type: ../shared/fixtures/rcssserver3d-physics/types.txt
 // holds, for types 0..4 (one fresh rcssserver3d each, sync mode, beam noise off, vision noise on with a fixed
-// seed), the first 50 percepts verbatim and the agent's replies. Each is replayed through kicklab's Simulation
-// (scene, then every recorded reply right after the percept it answered) and compared percept by percept:
-// the item structure with the HJ and FRP names (type 4: rlj7/llj7 and the toes rf1/lf1 in their places), FRP
-// on the same cycles, hinge angles, GYR, ACC, FRP forces, and See (names and landmark distances).
+// seed), the first 50 percepts verbatim and the agent's replies. Each is replayed through kicklab's
+// Simulation (scene, then every recorded reply right after the percept it answered) and compared percept by
+// percept: the item structure with the HJ and FRP names (type 4: rlj7/llj7 and the toes rf1/lf1 in their
+// places), FRP on the same cycles, hinge angles, GYR, ACC, FRP forces, and See (names and landmark
+// distances).
 //
 // A fixture anomaly: the header and the S lines say (beam -5 0 0), but every recorded See after the beam
 // puts the robot at (-1, -8) facing +x (G1R 18.37 m / G2R 17.43 m give y = -8.0, F2R 16.14 m at -7.17 deg
 // gives x = -1.0; the ball at the centre spot is then 83 deg to the left, outside the view, and is never
 // seen), which is where the ball-drop runs' pacing agent stands. The physics (flat field, no other bodies
 // near) does not depend on where the robot stands, so the replay beams to (-1, -8) to compare the See too.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -17,8 +20,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "replay_harness.hpp"
 #include "shared_dir.hpp"
@@ -91,8 +92,9 @@ TEST_P(TypesReplay, First50PerceptsMatchTheRecording) {
     if (ours.forces.size() != theirs.forces.size()) {
       frp_differs.push_back(n);
     } else if (structure(ours) != structure(theirs)) {
-      ADD_FAILURE() << "type " << type << " percept " << n << ": FRP in other places\n ours:   "
-                    << join(structure(ours)) << "\n theirs: " << join(structure(theirs));
+      ADD_FAILURE() << "type " << type << " percept " << n
+                    << ": FRP in other places\n ours:   " << join(structure(ours))
+                    << "\n theirs: " << join(structure(theirs));
     }
     for (std::size_t j = 0; j < std::min(ours.joints.size(), theirs.joints.size()); ++j) {
       joint.add(ours.joints[j].angle_deg - theirs.joints[j].angle_deg, ni);
@@ -126,9 +128,9 @@ TEST_P(TypesReplay, First50PerceptsMatchTheRecording) {
     text = rp.next(id, 1);
   }
   std::cout << "type " << type << ": joint [deg] " << joint.text() << "\n  GYR [deg/s] " << gyro.text()
-            << "\n  ACC [m/s2] " << accel.text() << "\n  FRP f [N] " << force.text() << ", c [m] " << center.text()
-            << "\n  " << sees << " See, landmark distance [m] " << landmark.text() << "\n  FRP presence differs at "
-            << frp_differs.size() << " percepts";
+            << "\n  ACC [m/s2] " << accel.text() << "\n  FRP f [N] " << force.text() << ", c [m] "
+            << center.text() << "\n  " << sees << " See, landmark distance [m] " << landmark.text()
+            << "\n  FRP presence differs at " << frp_differs.size() << " percepts";
   for (int k : frp_differs) std::cout << " " << k;
   std::cout << "\n";
 
