@@ -1,6 +1,6 @@
 // The five Nao types from scene to standing, against rcssserver3d's types.txt: the accelerometer through
 // creation, init move and beam (its 3g spike and the beam seen one cycle late), standing heights and foot
-// forces (type 4 splits its weight between foot and toe).
+// forces (type 4 splits its weight between foot and toe); and Fast mode against Exact for every type.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -106,6 +106,38 @@ TEST_P(Types, SceneInitBeamAndStandingMatchRcssserver3d) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTypes, Types, ::testing::Values(0, 1, 2, 3, 4));
+
+// Fast mode builds every type from merged joints (type 4's toe stays a lone hinge): a short joint wiggle,
+// then standing, side by side with Exact.
+class TypesFast : public ::testing::TestWithParam<int> {};
+
+TEST_P(TypesFast, EveryTypeMovesAndStandsAsInExact) {
+  const robot::RobotModel model = robot::load_nao(GetParam());
+  SimSpec exact_spec = default_sim_spec(), fast_spec = default_sim_spec();
+  fast_spec.physics.mode = PhysicsMode::Fast;
+  World exact(exact_spec, 1), fast(fast_spec, 1);
+  const RobotId e = exact.add_robot(model, {0, 0, 0.45}, 0), f = fast.add_robot(model, {0, 0, 0.45}, 0);
+  double worst = 0;
+  for (int k = 0; k < 300; ++k) {
+    for (std::size_t j = 0; j < model.joints.size(); ++j) {
+      const double v = k < 50 ? 0.1 * std::sin(0.05 * k + static_cast<double>(j)) : 0.0;
+      exact.set_joint_velocity(e, j, v);
+      fast.set_joint_velocity(f, j, v);
+    }
+    exact.step();
+    fast.step();
+    for (std::size_t j = 0; j < model.joints.size(); ++j)
+      worst = std::max(worst, std::abs(exact.sensors(e).joint_angles[j] - fast.sensors(f).joint_angles[j]));
+  }
+  const double ze = exact.torso_pose(e).translation().z(), zf = fast.torso_pose(f).translation().z();
+  std::printf("type %d: torso z exact %.6f fast %.6f, worst joint difference %.4f deg\n", GetParam(), ze, zf,
+              worst * 180.0 / std::numbers::pi);
+  EXPECT_GT(ze, 0.35);  // standing
+  EXPECT_NEAR(zf, ze, 5e-4);
+  EXPECT_LT(worst * 180.0 / std::numbers::pi, 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllTypes, TypesFast, ::testing::Values(0, 1, 2, 3, 4));
 
 }  // namespace
 }  // namespace kicklab::sim
