@@ -11,8 +11,8 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-constexpr double kSame = 1e-9;    // anchors and centres coincide (same numbers in the model file)
-constexpr double kPerp = 1e-3;    // axes perpendicular (the file rounds 1/sqrt(2) to 0.7071)
+constexpr double kSame = 1e-9;  // anchors and centres coincide (same numbers in the model file)
+constexpr double kPerp = 1e-3;  // axes perpendicular (the file rounds 1/sqrt(2) to 0.7071)
 // The ankle's roll anchor sits 5 mm below its pitch anchor and the ankle sphere (spec quirk); merging the
 // two hinges puts the roll axis through the pitch anchor. Measured: standing height and the joints.txt
 // programme change by well under the tolerances (tests/sim/joint_test.cpp, stand_test.cpp).

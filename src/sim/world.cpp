@@ -12,8 +12,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <numbers>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -124,14 +124,16 @@ struct World::Impl {
     // solved rates the relative rotation picks up a second-order term (w_parent x w_rel dt^2 / 2) that can
     // lie along another hinge of the group (a hinge chain puts it across its own axis, where the hinge rows
     // correct it). Measured after each step against the solved rates and subtracted from the next step's
-    // motor targets, it keeps an undriven hinge of the group where it is (raj3 drifted 1.1 deg in joints.txt).
-    Vec3 dual[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // the dual basis used in the last step's motor rows
-    double start[3] = {0, 0, 0};  // hinge angles at the start of the last step
-    double drift[3] = {0, 0, 0};  // rad per step
+    // motor targets, it keeps an undriven hinge of the group where it is (raj3 drifted 1.1 deg in
+    // joints.txt).
+    Vec3 dual[3] = {Vec3::Zero(), Vec3::Zero(),
+                    Vec3::Zero()};  // the dual basis used in the last step's motor rows
+    double start[3] = {0, 0, 0};    // hinge angles at the start of the last step
+    double drift[3] = {0, 0, 0};    // rad per step
     // Torque bounds (see fast_step): a motor row whose torque stays inside its bound solves the same
     // without it, and ODE's LCP is much cheaper for unbounded rows.
-    bool unbounded[3] = {false, false, false};  // this step's row has FMax = infinity
-    double torque[3] = {0, 0, 0};               // hinge torque of the last step (N m)
+    bool unbounded[3] = {false, false, false};                        // this step's row has FMax = infinity
+    double torque[3] = {0, 0, 0};                                     // hinge torque of the last step (N m)
     Vec3 world_axis[3] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};  // hinge axes at the step's start
     dJointFeedback feedback{};
   };
@@ -139,15 +141,15 @@ struct World::Impl {
   struct Robot {
     RobotId id = 0;
     robot::RobotModel model;
-    std::vector<dBodyID> bodies;  // per model body: the ODE body carrying it (Fast: lumped ones share)
+    std::vector<dBodyID> bodies;      // per model body: the ODE body carrying it (Fast: lumped ones share)
     std::vector<dBodyID> ode_bodies;  // each ODE body once, creation order (Exact: == bodies)
     std::vector<double> drag_scale;   // per ode_bodies entry: how many model bodies it carries
     std::vector<Vec3> frame_offset;   // per model body: its centre in its ODE body's frame (Exact: 0)
     std::vector<int> lumped_group, lumped_slot;  // per model body: group and chain position, or -1
-    std::vector<dJointID> joints;     // per model joint: its hinge, or nullptr when in a group
-    std::vector<int> joint_group, joint_slot;  // per model joint: group index and slot, or -1
+    std::vector<dJointID> joints;                // per model joint: its hinge, or nullptr when in a group
+    std::vector<int> joint_group, joint_slot;    // per model joint: group index and slot, or -1
     std::vector<JointGroup> groups;
-    double cycle = 0.02;  // the step length, for the groups' drift correction
+    double cycle = 0.02;           // the step length, for the groups' drift correction
     bool unbounded_motors = true;  // PhysicsSpec::fast_unbounded_motors
     std::vector<Collider> colliders;
     Aabb aabb;           // union of the colliders', refreshed each collision pass
@@ -486,7 +488,8 @@ struct World::Impl {
     if (g.axes.size() == 1) return;  // a lone hinge's rows keep it, as in Exact
     const Vec3 w = to_vec(dBodyGetAngularVel(g.child)) - to_vec(dBodyGetAngularVel(g.parent));
     for (std::size_t i = 0; i < g.axes.size(); ++i)
-      g.drift[i] = std::remainder(g.angle[i] - g.start[i], 2.0 * std::numbers::pi) - w.dot(g.dual[i]) * r.cycle;
+      g.drift[i] =
+          std::remainder(g.angle[i] - g.start[i], 2.0 * std::numbers::pi) - w.dot(g.dual[i]) * r.cycle;
   }
 
   // Relative rotation of a group's two ends -> hinge angles (kept in g.angle).
@@ -618,7 +621,8 @@ struct World::Impl {
     drag(ball_body, spec.ball.linear_drag, spec.ball.angular_drag);
     for (auto& r : robots)
       for (std::size_t i = 0; i < r->ode_bodies.size(); ++i)
-        drag(r->ode_bodies[i], r->model.linear_drag * r->drag_scale[i], r->model.angular_drag * r->drag_scale[i]);
+        drag(r->ode_bodies[i], r->model.linear_drag * r->drag_scale[i],
+             r->model.angular_drag * r->drag_scale[i]);
   }
 
   // Collides two geoms and creates up to max_contacts contact joints. c1 / c2 carry the robot side(s).
@@ -835,10 +839,10 @@ struct World::Impl {
         measure_drift(r, g);
       }
       for (std::size_t j = 0; j < r.joints.size(); ++j)
-        r.sensors.joint_angles[j] = r.joint_group[j] < 0
-                                        ? dJointGetHingeAngle(r.joints[j])
-                                        : r.groups[static_cast<std::size_t>(r.joint_group[j])]
-                                              .angle[r.joint_slot[j]];
+        r.sensors.joint_angles[j] =
+            r.joint_group[j] < 0
+                ? dJointGetHingeAngle(r.joints[j])
+                : r.groups[static_cast<std::size_t>(r.joint_group[j])].angle[r.joint_slot[j]];
       std::fill(r.force_sum.begin(), r.force_sum.end(), Vec3::Zero());
       std::fill(r.centre_sum.begin(), r.centre_sum.end(), Vec3::Zero());
       std::fill(r.force_weight.begin(), r.force_weight.end(), 0.0);

@@ -154,8 +154,8 @@ TEST(JointsFastVsExact, JointsProgrammeStaysCloseToExact) {
     exact.world.step();
     fast.world.step();
     for (std::size_t j = 0; j < m.joints.size(); ++j) {
-      const double d =
-          std::abs(exact.world.sensors(exact.id).joint_angles[j] - fast.world.sensors(fast.id).joint_angles[j]);
+      const double d = std::abs(exact.world.sensors(exact.id).joint_angles[j] -
+                                fast.world.sensors(fast.id).joint_angles[j]);
       if (d * kDeg > worst) {
         worst = d * kDeg;
         worst_at = m.joints[j].perceptor + " line " + std::to_string(k);
@@ -171,8 +171,9 @@ TEST(JointsFastVsExact, JointsProgrammeStaysCloseToExact) {
       worst_body_rot = std::max(worst_body_rot, (e.linear() - f.linear()).norm());
     }
   }
-  std::printf("fast vs exact: worst joint angle difference %.4f deg (%s), torso position %.6f m, tilt %.4f deg\n",
-              worst, worst_at.c_str(), worst_pos, worst_tilt);
+  std::printf(
+      "fast vs exact: worst joint angle difference %.4f deg (%s), torso position %.6f m, tilt %.4f deg\n",
+      worst, worst_at.c_str(), worst_pos, worst_tilt);
   std::printf("fast vs exact: worst body position difference %.6f m, rotation (Frobenius) %.5f\n", worst_body,
               worst_body_rot);
   EXPECT_LT(worst, 0.15);

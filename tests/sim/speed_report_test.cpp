@@ -43,9 +43,9 @@ Speed report(PhysicsMode mode, int robots, int cycles) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   Speed s{cycles / cpu, (world.ode_seconds() - ode0) / wall};
-  std::printf("%s %2d Nao(s): %7.0f cycles/s wall, %7.0f cycles per CPU second, %.1f %% of wall in the step\n",
-              mode == PhysicsMode::Exact ? "exact" : "fast ", robots, cycles / wall, s.cpu_cps,
-              100.0 * s.ode_share);
+  std::printf(
+      "%s %2d Nao(s): %7.0f cycles/s wall, %7.0f cycles per CPU second, %.1f %% of wall in the step\n",
+      mode == PhysicsMode::Exact ? "exact" : "fast ", robots, cycles / wall, s.cpu_cps, 100.0 * s.ode_share);
   for (RobotId id : ids) EXPECT_NEAR(world.torso_pose(id).translation().z(), 0.3839, 0.002);
   return s;
 }

@@ -23,8 +23,11 @@ double yaw_of(const Eigen::Isometry3d& t) {
   return std::atan2(y.y(), y.x()) - std::numbers::pi / 2;
 }
 
-TEST(WorldBehaviour, IdleRobotFallsAsleepAndTrainerPosLeavesItHanging) {
-  NaoRun run;
+// Every behaviour test runs in both physics modes.
+class WorldModes : public ::testing::TestWithParam<PhysicsMode> {};
+
+TEST_P(WorldModes, IdleRobotFallsAsleepAndTrainerPosLeavesItHanging) {
+  NaoRun run(GetParam());
   int k = 0;
   for (run.world.step(); k < 500 && run.world.robot_enabled(run.id); ++k) run.world.step();
   std::printf("idle robot asleep after %d cycles\n", k);
@@ -44,8 +47,8 @@ TEST(WorldBehaviour, IdleRobotFallsAsleepAndTrainerPosLeavesItHanging) {
   EXPECT_LT(run.world.torso_pose(run.id).translation().z(), 0.5);
 }
 
-TEST(WorldBehaviour, PlaceRobotSetsUprightYawAndZeroesVelocities) {
-  NaoRun run;
+TEST_P(WorldModes, PlaceRobotSetsUprightYawAndZeroesVelocities) {
+  NaoRun run(GetParam());
   for (int i = 0; i < 10; ++i) run.step_zero();
   run.world.place_robot(run.id, {1.0, -2.0, 0.4}, 0.7);
   const Eigen::Isometry3d t = run.world.torso_pose(run.id);
@@ -61,20 +64,23 @@ TEST(WorldBehaviour, PlaceRobotSetsUprightYawAndZeroesVelocities) {
   EXPECT_NEAR(yaw_of(run.world.torso_pose(run.id)), 0.7, 0.01);
 }
 
-TEST(WorldBehaviour, ContactEventsReportBallRobotAndGround) {
-  NaoRun run;
+TEST_P(WorldModes, ContactEventsReportBallRobotAndGround) {
+  NaoRun run(GetParam());
   const robot::RobotModel& m = run.model;
   const RobotId other =
       run.world.add_robot(m, {-5.0, 0.16, 0.4}, -std::numbers::pi / 2);  // shoulder to shoulder
-  for (int i = 0; i < 30; ++i) {
+  // The overlapping arms push the robots apart and one hops onto its neighbour for a few cycles (the
+  // chaotic part: when it lands differs between the modes), so look at cycles 30-60 for both kinds.
+  bool ground = false, robot = false;
+  for (int i = 0; i < 60 && !(ground && robot); ++i) {
     for (std::size_t j = 0; j < m.joints.size(); ++j) run.world.set_joint_velocity(other, j, 0.0);
     run.step_zero();
-  }
-  bool ground = false, robot = false;
-  for (const ContactEvent& e : run.world.contacts()) {
-    ground = ground || (e.other == ContactEvent::Other::Ground && e.robot == run.id &&
-                        m.bodies[e.body].name.find("foot") != std::string::npos);
-    robot = robot || (e.other == ContactEvent::Other::Robot && e.robot == run.id && e.other_robot == other);
+    if (i < 30) continue;
+    for (const ContactEvent& e : run.world.contacts()) {
+      ground = ground || (e.other == ContactEvent::Other::Ground && e.robot == run.id &&
+                          m.bodies[e.body].name.find("foot") != std::string::npos);
+      robot = robot || (e.other == ContactEvent::Other::Robot && e.robot == run.id && e.other_robot == other);
+    }
   }
   EXPECT_TRUE(ground);
   // Arms 0.196 apart at 0.16 spacing: the upper arms (0.07 wide) overlap.
@@ -92,8 +98,8 @@ TEST(WorldBehaviour, ContactEventsReportBallRobotAndGround) {
   EXPECT_LT(run.world.ball_velocity().x(), 0.5);  // it was stopped or turned back
 }
 
-TEST(WorldBehaviour, RemovedRobotIsGoneAndIdsAreNotReused) {
-  NaoRun run;
+TEST_P(WorldModes, RemovedRobotIsGoneAndIdsAreNotReused) {
+  NaoRun run(GetParam());
   const RobotId b = run.world.add_robot(run.model, {0, 0, 0.4});
   run.world.step();
   run.world.remove_robot(run.id);
@@ -105,8 +111,6 @@ TEST(WorldBehaviour, RemovedRobotIsGoneAndIdsAreNotReused) {
   for (int i = 0; i < 10; ++i) run.world.step();
   EXPECT_THROW(run.world.sensors(run.id), std::out_of_range);
 }
-
-class WorldModes : public ::testing::TestWithParam<PhysicsMode> {};
 
 // Two robots that drive every joint, meet a ball and each other and fall: every joint angle, sensor and
 // body pose of every cycle, in one vector.
@@ -162,7 +166,8 @@ TEST(WorldBehaviour, FastUnboundedMotorsGiveTheBoundedSolution) {
   const std::vector<double> bounded = record_scuffle(spec);
   ASSERT_EQ(unbounded.size(), bounded.size());
   double worst = 0;
-  for (std::size_t i = 0; i < bounded.size(); ++i) worst = std::max(worst, std::abs(unbounded[i] - bounded[i]));
+  for (std::size_t i = 0; i < bounded.size(); ++i)
+    worst = std::max(worst, std::abs(unbounded[i] - bounded[i]));
   std::printf("unbounded vs bounded motor rows: worst difference %.3g\n", worst);
   EXPECT_LT(worst, 1e-6);
 }
