@@ -41,9 +41,6 @@ Server::Server(ServerOptions options)
     auto it = agent_sessions_.find(id);
     if (it != agent_sessions_.end()) it->second->send(message);
   });
-  sim_.set_monitor_sink([this](const std::string& message, bool) {
-    for (auto& [id, m] : monitors_) m->send(message);
-  });
 }
 
 Server::~Server() {
@@ -104,6 +101,12 @@ void Server::accept_monitor() {
       auto session = std::make_shared<Session>(std::move(socket), peer);
       const std::uint64_t id = next_monitor_++;
       monitors_[id] = session;
+      if (monitors_.size() == 1) {
+        // Monitor text is built only while someone watches.
+        sim_.set_monitor_sink([this](const std::string& message, bool) {
+          for (auto& [mid, m] : monitors_) m->send(message);
+        });
+      }
       sim_.request_full_state();  // the next monitor frame is a full state (for everyone)
       session->start(Session::Handlers{
           [this, peer](const std::string& payload) { sim_.receive_trainer(payload, peer); },
@@ -116,6 +119,7 @@ void Server::accept_monitor() {
               sim_.fault_log().report(peer, what + "; dropped");
             }
             monitors_.erase(id);
+            if (monitors_.empty()) sim_.set_monitor_sink(nullptr);
           }});
     }
     if (monitor_acceptor_->is_open()) accept_monitor();

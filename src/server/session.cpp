@@ -65,7 +65,11 @@ void Session::send(std::string_view payload) {
   if (!open_) return;
   protocol::append_frame(pending_, payload);
   if (pending_.size() > kMaxPendingOutput) {
-    fail(CloseReason::OutputOverflow, fmt::format("{} bytes queued", pending_.size()));
+    // Closed from the event loop, not here: send() runs inside the simulation's cycle, which must not see
+    // its agents disappear under it.
+    const std::string detail = fmt::format("{} bytes queued", pending_.size());
+    pending_.clear();
+    asio::post(socket_.get_executor(), [self = shared_from_this(), detail] { self->fail(CloseReason::OutputOverflow, detail); });
     return;
   }
   if (!write_in_flight_) write();
@@ -92,12 +96,14 @@ void Session::write() {
 void Session::fail(CloseReason reason, const std::string& detail) {
   if (!open_) return;
   open_ = false;
+  // The owner logs first, then the socket closes: whoever sees the connection end can already read why.
+  // A copy: the handler may drop the owner's last reference to this session.
+  auto self = shared_from_this();
+  auto closed = handlers_.closed;
+  if (closed) closed(reason, detail);
   asio::error_code ignored;
   socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
   socket_.close(ignored);
-  // A copy: the handler may drop the owner's last reference to this session's handlers.
-  auto closed = handlers_.closed;
-  if (closed) closed(reason, detail);
 }
 
 void Session::close() {

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "protocol/perception.hpp"
 #include "server/placement.hpp"
@@ -90,6 +91,11 @@ Simulation::Simulation(SimulationOptions options)
   if (options_.physics) spec_.physics.mode = *options_.physics;
   if (!options_.noise) spec_.vision.noise = false;
   world_ = std::make_unique<sim::World>(spec_, options_.seed);
+  try {
+    monitor_ = std::make_unique<sim::MonitorScene>(sim::default_monitor_scene_data(options_.data_dir));
+  } catch (const std::exception& e) {
+    spdlog::error("monitor scene data: {}; the monitor port sends nothing", e.what());
+  }
 }
 
 Simulation::~Simulation() = default;
@@ -297,6 +303,10 @@ void Simulation::apply_trainer(const protocol::TrainerCommand& command) {
             auto it = selected_ ? std::upper_bound(ids.begin(), ids.end(), *selected_) : ids.begin();
             selected_ = it == ids.end() ? ids.front() : *it;
           }
+          if (monitor_) {
+            const Agent* sel = selected_ ? find(*selected_) : nullptr;
+            monitor_->select_robot(sel && sel->robot ? std::optional<std::size_t>(*sel->robot) : std::nullopt);
+          }
         } else if constexpr (std::is_same_v<T, protocol::TrainerKill>) {
           Agent* a = selected_or(c.unum, c.team);
           if (!a || !a->robot) return;
@@ -415,13 +425,13 @@ void Simulation::apply_scene(Agent& a, const protocol::SceneAction&) {
   if (a.robot) return;
   const robot::RobotModel& m = model(a.robot_type);
   a.robot = world_->add_robot(m, build_position(), 0.0);
+  if (monitor_) monitor_->add_robot(*a.robot, m);
   a.vision_rng = derived_rng(options_.seed, 1000 + a.id);
   if (spec_.vision.noise) {
     a.vision.emplace(spec_.vision, a.vision_rng);
   } else {
     a.vision.emplace(spec_.vision);
   }
-  scene_changed_ = true;
 }
 
 void Simulation::apply_init(Agent& a, const protocol::InitAction& init) {
@@ -464,10 +474,10 @@ void Simulation::apply_init(Agent& a, const protocol::InitAction& init) {
   a.team = *init.team;
   a.unum = unum;
   a.announce_team = true;
+  if (monitor_) monitor_->set_robot_team(*a.robot, side, unum);
   int& count = inits_per_team_[side == Side::Right ? 1 : 0];
   const Placement p = init_placement(side, count++, spec_);
   world_->place_robot(*a.robot, p.torso, p.yaw);
-  scene_changed_ = true;  // the monitor's materials (team, number) changed
 }
 
 void Simulation::apply_beam(Agent& a, const protocol::BeamAction& beam) {
@@ -483,10 +493,10 @@ void Simulation::apply_beam(Agent& a, const protocol::BeamAction& beam) {
 
 void Simulation::remove_robot(Agent& a) {
   if (!a.robot) return;
+  if (monitor_) monitor_->remove_robot(*a.robot);
   world_->remove_robot(*a.robot);
   a.robot.reset();
   a.vision.reset();
-  scene_changed_ = true;
 }
 
 void Simulation::pre_physics() {
@@ -612,12 +622,26 @@ void Simulation::build_perception(Agent& a) {
 
 // --- monitor ----------------------------------------------------------------------------------------------------
 
-std::string Simulation::monitor_full_state() { return {}; }
+void Simulation::set_monitor_sink(MonitorSink sink) {
+  monitor_sink_ = std::move(sink);
+  full_state_requested_ = true;
+}
 
 void Simulation::send_monitor() {
-  // Wired to sim::MonitorScene / protocol::MonitorWriter as they land.
-  scene_changed_ = false;
+  if (!monitor_ || !monitor_sink_) return;
+  auto& g = monitor_->game();
+  g.time = game_.time();
+  g.half = game_.half();
+  g.score_left = game_.score(Side::Left);
+  g.score_right = game_.score(Side::Right);
+  g.play_mode = static_cast<int>(game_.play_mode());
+  g.team_left = game_.team_name(Side::Left);
+  g.team_right = game_.team_name(Side::Right);
+  if (full_state_requested_) monitor_->request_full_state();
+  const bool full = monitor_->full_state_pending();
+  const std::string message = monitor_->next_message(*world_);
   full_state_requested_ = false;
+  monitor_sink_(message, full);
 }
 
 // --- queries ---------------------------------------------------------------------------------------------------

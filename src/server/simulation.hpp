@@ -31,6 +31,7 @@
 #include "server/fault_log.hpp"
 #include "server/hearing.hpp"
 #include "server/inprocess_agent.hpp"
+#include "sim/monitor_scene.hpp"
 #include "sim/spec.hpp"
 #include "sim/vision.hpp"
 #include "sim/world.hpp"
@@ -112,11 +113,11 @@ class Simulation {
   // Where perceptions go (TCP agents; in-process agents are answered inside cycle()).
   using PerceptionSink = std::function<void(AgentId, const std::string&)>;
   void set_perception_sink(PerceptionSink sink) { perception_sink_ = std::move(sink); }
-  // Where monitor frames go: (message, is_full_state).
+  // Where monitor frames go: (message, is_full_state). Without a sink no monitor text is built (the scene
+  // is still kept up to date); setting one makes the next frame a full state.
   using MonitorSink = std::function<void(const std::string&, bool)>;
-  void set_monitor_sink(MonitorSink sink) { monitor_sink_ = std::move(sink); }
-  // A full state of the current scene, for a monitor that just connected.
-  std::string monitor_full_state();
+  void set_monitor_sink(MonitorSink sink);
+  bool has_monitor() const { return monitor_ != nullptr; }
 
   // --- state ------------------------------------------------------------------------------------------------
   double server_time() const { return server_time_; }
@@ -160,6 +161,7 @@ class Simulation {
   SimulationOptions options_;
   sim::SimSpec spec_;
   std::unique_ptr<sim::World> world_;
+  std::unique_ptr<sim::MonitorScene> monitor_;  // null when its data cannot be loaded
   referee::GameState game_;
   std::mt19937_64 rng_;  // beam noise
   std::array<std::unique_ptr<robot::RobotModel>, 5> models_;
@@ -175,7 +177,6 @@ class Simulation {
   std::uint64_t cycles_ = 0;
   bool quit_requested_ = false;
   bool full_state_requested_ = true;  // the first monitor frame is a full state
-  bool scene_changed_ = false;
   PerceptionSink perception_sink_;
   MonitorSink monitor_sink_;
   FaultLog log_;
