@@ -1,5 +1,9 @@
 // `kicklab server`: the rcssserver3d-compatible simulator on ports 3100 (agents) and 3200 (monitors and
 // trainers), optionally hosting scripted in-process agents (`--inprocess stand --duration 10` is `make run`).
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,10 +13,6 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
-
-#include <CLI/CLI.hpp>
-#include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include "apps/commands.hpp"
 #include "protocol/side.hpp"
@@ -107,12 +107,13 @@ int run_server(const ServerArgs& a) {
     srv = std::make_unique<server::Server>(o);
   }
   if (o.listen) {
-    fmt::print("kicklab server: agents on {}:{}, monitors on {}:{}, {} mode, seed {}\n", o.bind, srv->agent_port(),
-               o.bind, srv->monitor_port(), o.sync ? "sync" : "real-time", a.seed);
+    fmt::print("kicklab server: agents on {}:{}, monitors on {}:{}, {} mode, seed {}\n", o.bind,
+               srv->agent_port(), o.bind, srv->monitor_port(), o.sync ? "sync" : "real-time", a.seed);
     std::fflush(stdout);
   }
   std::vector<server::AgentId> ids;
-  for (const auto& c : agents) ids.push_back(srv->add_inprocess_agent(std::make_unique<server::ScriptedAgent>(c)));
+  for (const auto& c : agents)
+    ids.push_back(srv->add_inprocess_agent(std::make_unique<server::ScriptedAgent>(c)));
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -142,10 +143,12 @@ int run_server(const ServerArgs& a) {
   const auto& sim = srv->simulation();
   fmt::print("kicklab server: {} in-process agent(s), {} mode, {} physics, seed {}{}\n", ids.size(),
              o.sync ? "sync" : "real-time", a.physics, a.seed, o.simulation.noise ? "" : ", no noise");
-  fmt::print("ran {} cycles ({:.2f} simulated s) in {:.3f} s wall: {:.0f} cycles/s ({:.1f}x real time), "
-             "{:.0f}% of the wall time inside ODE\n",
-             stats.cycles, static_cast<double>(stats.cycles) * cycle, stats.wall_seconds, stats.cycles_per_second(),
-             stats.cycles_per_second() * cycle, stats.wall_seconds > 0 ? 100.0 * stats.ode_seconds / stats.wall_seconds : 0.0);
+  fmt::print(
+      "ran {} cycles ({:.2f} simulated s) in {:.3f} s wall: {:.0f} cycles/s ({:.1f}x real time), "
+      "{:.0f}% of the wall time inside ODE\n",
+      stats.cycles, static_cast<double>(stats.cycles) * cycle, stats.wall_seconds, stats.cycles_per_second(),
+      stats.cycles_per_second() * cycle,
+      stats.wall_seconds > 0 ? 100.0 * stats.ode_seconds / stats.wall_seconds : 0.0);
   int fallen = 0;
   for (std::size_t k = 0; k < ids.size(); ++k) {
     const auto info = sim.agent(ids[k]);
@@ -158,14 +161,16 @@ int run_server(const ServerArgs& a) {
     // Standing: torso centre well above the 0.25 m "not standing" line of the referee, and nearly upright.
     const bool up = end.height > 0.3 && end.tilt_deg < 30.0;
     if (!up) ++fallen;
-    fmt::print("agent {} ({} {} #{}, type {}): torso height {:.3f} m after the beam, {:.3f} m at the end, tilt "
-               "{:.1f} deg: {}\n",
-               k + 1, info->team, protocol::side_name_lower(info->side), info->unum, info->robot_type,
-               start[k] ? start[k]->height : 0.0, end.height, end.tilt_deg, up ? "stayed up" : "FELL");
+    fmt::print(
+        "agent {} ({} {} #{}, type {}): torso height {:.3f} m after the beam, {:.3f} m at the end, tilt "
+        "{:.1f} deg: {}\n",
+        k + 1, info->team, protocol::side_name_lower(info->side), info->unum, info->robot_type,
+        start[k] ? start[k]->height : 0.0, end.height, end.tilt_deg, up ? "stayed up" : "FELL");
   }
   fmt::print("play mode {}, game time {:.2f} s, server time {:.2f} s, score {}:{}\n",
-             referee::play_mode_name(sim.game_state().play_mode()), sim.game_state().time(), sim.server_time(),
-             sim.game_state().score(protocol::Side::Left), sim.game_state().score(protocol::Side::Right));
+             referee::play_mode_name(sim.game_state().play_mode()), sim.game_state().time(),
+             sim.server_time(), sim.game_state().score(protocol::Side::Left),
+             sim.game_state().score(protocol::Side::Right));
   return fallen == 0 ? 0 : 1;
 }
 
@@ -174,7 +179,8 @@ int run_server(const ServerArgs& a) {
 void register_server_command(CLI::App& app) {
   auto args = std::make_shared<ServerArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "server", "rcssserver3d-compatible simulator: agents on --port, monitors and trainers on --monitor-port");
+      "server",
+      "rcssserver3d-compatible simulator: agents on --port, monitors and trainers on --monitor-port");
   cmd->add_flag("--sync", args->sync,
                 "sync mode: a cycle runs once every agent with a robot has sent (syn); no real-time timer");
   cmd->add_option("--port", args->port, "agent port (0 = any free port, printed)")
@@ -183,9 +189,11 @@ void register_server_command(CLI::App& app) {
   cmd->add_option("--monitor-port", args->monitor_port, "monitor/trainer port (0 = any free port, printed)")
       ->capture_default_str()
       ->check(CLI::Range(0, 65535));
-  cmd->add_option("--seed", args->seed, "seed of every random choice (beam and vision noise)")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of every random choice (beam and vision noise)")
+      ->capture_default_str();
   cmd->add_flag("--no-noise", args->no_noise, "switch off vision and beam noise");
-  cmd->add_option("--bind", args->bind, "address to listen on (rcssserver3d listens on all; 0.0.0.0 for that)")
+  cmd->add_option("--bind", args->bind,
+                  "address to listen on (rcssserver3d listens on all; 0.0.0.0 for that)")
       ->capture_default_str();
   cmd->add_option("--physics", args->physics, "exact (dWorldStep, as rcssserver3d) or fast (dWorldQuickStep)")
       ->capture_default_str()

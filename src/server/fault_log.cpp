@@ -1,8 +1,8 @@
 #include "server/fault_log.hpp"
 
-#include <algorithm>
-
 #include <spdlog/spdlog.h>
+
+#include <algorithm>
 
 namespace kicklab::server {
 

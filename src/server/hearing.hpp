@@ -2,11 +2,10 @@
 // say/hear rules (rcssserver3d.md 2.3, 2.5): range, direction in the team-flipped field frame, "self" for
 // the speaker, and the per-listener, per-team hearing capacity (start 2, max 2, cost 2, +1 per cycle), which
 // lets at most one message per team through every 2 cycles.
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "protocol/perception.hpp"
 #include "protocol/side.hpp"

@@ -1,9 +1,8 @@
 #pragma once
 // Where init, beam and the trainer put a robot (rcssserver3d.md 2.2, 2.5, 6.7). Pure geometry and the
 // seeded beam noise, kept apart from the simulation loop so the rules can be tested on their own.
-#include <random>
-
 #include <Eigen/Core>
+#include <random>
 
 #include "protocol/action.hpp"
 #include "protocol/side.hpp"

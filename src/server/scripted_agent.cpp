@@ -1,10 +1,10 @@
 #include "server/scripted_agent.hpp"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "robot/model.hpp"
 
@@ -85,7 +85,8 @@ std::vector<ScriptedAgentConfig> parse_inprocess_list(std::string_view list) {
     }
     if (comma == list.size()) break;
   }
-  if (out.size() > 22) throw std::invalid_argument(fmt::format("--inprocess: {} agents, at most 22", out.size()));
+  if (out.size() > 22)
+    throw std::invalid_argument(fmt::format("--inprocess: {} agents, at most 22", out.size()));
   // Teams and distinct beam spots in the own half (a 3 x 4 grid), so robots do not start in contact.
   for (std::size_t k = 0; k < out.size(); ++k) {
     const std::size_t in_team = k % 11;

@@ -1,8 +1,8 @@
 #include "server/server.hpp"
 
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 namespace kicklab::server {
 
@@ -48,7 +48,9 @@ Server::~Server() {
   for (auto& [id, s] : monitors_) s->close();
 }
 
-std::uint16_t Server::agent_port() const { return agent_acceptor_ ? agent_acceptor_->local_endpoint().port() : 0; }
+std::uint16_t Server::agent_port() const {
+  return agent_acceptor_ ? agent_acceptor_->local_endpoint().port() : 0;
+}
 std::uint16_t Server::monitor_port() const {
   return monitor_acceptor_ ? monitor_acceptor_->local_endpoint().port() : 0;
 }
@@ -67,7 +69,8 @@ void Server::accept_agent() {
     if (!ec) {
       const std::string peer = endpoint_text(socket);
       if (agent_sessions_.size() >= options_.max_connections) {
-        sim_.fault_log().report(peer, fmt::format("refused: {} agent connections already", agent_sessions_.size()));
+        sim_.fault_log().report(peer,
+                                fmt::format("refused: {} agent connections already", agent_sessions_.size()));
         asio::error_code ignored;
         socket.close(ignored);
       } else {
@@ -77,9 +80,9 @@ void Server::accept_agent() {
         session->start(Session::Handlers{
             [this, id](const std::string& payload) { sim_.receive(id, payload); },
             [this, id](CloseReason reason, const std::string& detail) {
-              const std::string what =
-                  detail.empty() ? std::string(close_reason_text(reason))
-                                 : fmt::format("{} ({})", close_reason_text(reason), detail);
+              const std::string what = detail.empty()
+                                           ? std::string(close_reason_text(reason))
+                                           : fmt::format("{} ({})", close_reason_text(reason), detail);
               if (reason == CloseReason::PeerClosed) {
                 sim_.fault_log().info(sim_.describe(id), what);
               } else {
@@ -111,8 +114,9 @@ void Server::accept_monitor() {
       session->start(Session::Handlers{
           [this, peer](const std::string& payload) { sim_.receive_trainer(payload, peer); },
           [this, id, peer](CloseReason reason, const std::string& detail) {
-            const std::string what = detail.empty() ? std::string(close_reason_text(reason))
-                                                    : fmt::format("{} ({})", close_reason_text(reason), detail);
+            const std::string what = detail.empty()
+                                         ? std::string(close_reason_text(reason))
+                                         : fmt::format("{} ({})", close_reason_text(reason), detail);
             if (reason == CloseReason::PeerClosed) {
               sim_.fault_log().info(peer, what);
             } else {
@@ -144,8 +148,9 @@ void Server::housekeeping(Clock::time_point now) {
     const auto info = sim_.agent(id);
     if (!info) continue;
     if (!info->scene_requested && now - s->connected_at() >= options_.silent_timeout) {
-      drops.emplace_back(id, fmt::format("sent no valid scene within {:.1f} s of connecting ({} messages); dropped",
-                                         seconds(options_.silent_timeout), s->frames_received()));
+      drops.emplace_back(
+          id, fmt::format("sent no valid scene within {:.1f} s of connecting ({} messages); dropped",
+                          seconds(options_.silent_timeout), s->frames_received()));
     } else if (options_.sync && info->has_robot && !info->killed &&
                now - s->last_frame_at() >= options_.sync_drop_timeout) {
       drops.emplace_back(id, fmt::format("sent nothing for {:.1f} s in sync mode; dropped",
@@ -176,12 +181,14 @@ bool Server::wait_for_barrier(Clock::time_point give_up) {
     bool ready = true;
     auto next_event = now + std::chrono::milliseconds(100);
     for (const auto& [id, state] : sim_.unsynced()) {
-      const auto timeout = state == SyncState::Handshake ? options_.handshake_timeout : options_.sync_skip_timeout;
+      const auto timeout =
+          state == SyncState::Handshake ? options_.handshake_timeout : options_.sync_skip_timeout;
       if (now - wait_start >= timeout) {
         if (state == SyncState::Waiting) {
           sim_.skip(id);
-          sim_.report_fault(id, fmt::format("no (syn) for {:.1f} s; cycles go on without it until it sends (syn)",
-                                            seconds(timeout)));
+          sim_.report_fault(id,
+                            fmt::format("no (syn) for {:.1f} s; cycles go on without it until it sends (syn)",
+                                        seconds(timeout)));
         }
         // A silent agent in its handshake: this cycle goes on without it (rcssserver3d never waits here).
         continue;
@@ -200,12 +207,11 @@ RunStats Server::run(const RunLimits& limits) {
   const auto start = Clock::now();
   const std::uint64_t cycles0 = sim_.cycles();
   const double ode0 = sim_.world().ode_seconds();
-  const auto give_up = limits.wall_seconds
-                           ? start + std::chrono::duration_cast<Clock::duration>(
-                                         std::chrono::duration<double>(*limits.wall_seconds))
-                           : Clock::time_point::max();
-  const auto period = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(sim_.spec().physics.cycle));
+  const auto give_up = limits.wall_seconds ? start + std::chrono::duration_cast<Clock::duration>(
+                                                         std::chrono::duration<double>(*limits.wall_seconds))
+                                           : Clock::time_point::max();
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(sim_.spec().physics.cycle));
   next_tick_ = start;
   auto done = [&] {
     if (stop_ || sim_.quit_requested()) return true;

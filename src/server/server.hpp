@@ -12,6 +12,7 @@
 //
 // For benchmarks and tests: run(RunLimits) runs K cycles (or until a condition) and returns the cycle
 // count and wall time; simulation().world().ode_seconds() gives the time inside ODE.
+#include <asio.hpp>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -22,8 +23,6 @@
 #include <string>
 #include <vector>
 
-#include <asio.hpp>
-
 #include "server/session.hpp"
 #include "server/simulation.hpp"
 
@@ -31,11 +30,11 @@ namespace kicklab::server {
 
 struct ServerOptions {
   bool sync = false;
-  bool listen = true;                 // false: no sockets at all (in-process agents only)
-  std::string bind = "127.0.0.1";     // rcssserver3d binds every address; kicklab only loopback by default
-  std::uint16_t agent_port = 3100;    // 0: any free port (see agent_port())
+  bool listen = true;               // false: no sockets at all (in-process agents only)
+  std::string bind = "127.0.0.1";   // rcssserver3d binds every address; kicklab only loopback by default
+  std::uint16_t agent_port = 3100;  // 0: any free port (see agent_port())
   std::uint16_t monitor_port = 3200;
-  std::size_t max_connections = 64;   // agent connections, robots are limited by SimulationOptions
+  std::size_t max_connections = 64;  // agent connections, robots are limited by SimulationOptions
   std::chrono::milliseconds sync_skip_timeout{2000};
   std::chrono::milliseconds sync_drop_timeout{10000};
   std::chrono::milliseconds handshake_timeout{250};  // sync: wait for an answer in the first 5 cycles
@@ -44,8 +43,8 @@ struct ServerOptions {
 };
 
 struct RunLimits {
-  std::optional<std::uint64_t> cycles;        // stop after this many cycles of this run
-  std::optional<double> wall_seconds;         // or after this much wall time
+  std::optional<std::uint64_t> cycles;           // stop after this many cycles of this run
+  std::optional<double> wall_seconds;            // or after this much wall time
   std::function<bool(const Simulation&)> until;  // or when this holds (checked between cycles)
 };
 
@@ -54,7 +53,9 @@ struct RunStats {
   double wall_seconds = 0.0;
   double ode_seconds = 0.0;  // wall time inside ODE's step during this run
   bool quit = false;         // (killsim) or stop()
-  double cycles_per_second() const { return wall_seconds > 0.0 ? static_cast<double>(cycles) / wall_seconds : 0.0; }
+  double cycles_per_second() const {
+    return wall_seconds > 0.0 ? static_cast<double>(cycles) / wall_seconds : 0.0;
+  }
 };
 
 class Server {

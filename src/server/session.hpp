@@ -4,28 +4,27 @@
 // and writes what it is given. It never interprets a payload. Faults of the stream itself (a length over
 // 1 MiB, a peer that closes mid-frame, a peer that stops reading) close it with a reason the owner logs.
 #include <array>
+#include <asio.hpp>
 #include <chrono>
-#include <cstdint>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
-
-#include <asio.hpp>
 
 #include "protocol/framing.hpp"
 
 namespace kicklab::server {
 
 enum class CloseReason {
-  PeerClosed,             // clean end of stream between frames
-  PeerClosedMidMessage,   // end of stream inside a frame
-  FrameTooLong,           // a length prefix over kMaxFrameLength
+  PeerClosed,            // clean end of stream between frames
+  PeerClosedMidMessage,  // end of stream inside a frame
+  FrameTooLong,          // a length prefix over kMaxFrameLength
   ReadError,
   WriteError,
-  OutputOverflow,         // the peer does not read what it is sent
-  ByServer,               // close() was called
+  OutputOverflow,  // the peer does not read what it is sent
+  ByServer,        // close() was called
 };
 
 class Session : public std::enable_shared_from_this<Session> {

@@ -1,13 +1,13 @@
 #include "server/simulation.hpp"
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <type_traits>
 #include <variant>
-
-#include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include "protocol/perception.hpp"
 #include "server/placement.hpp"
@@ -100,7 +100,8 @@ Simulation::Simulation(SimulationOptions options)
 
 Simulation::~Simulation() = default;
 
-// --- agents --------------------------------------------------------------------------------------------------
+// --- agents
+// --------------------------------------------------------------------------------------------------
 
 Simulation::Agent* Simulation::find(AgentId id) {
   auto it = by_id_.find(id);
@@ -218,7 +219,8 @@ bool Simulation::receive(AgentId id, std::string_view message) {
     known.reserve(action.hinges.size());
     for (auto& h : action.hinges) {
       if (m.joint_by_effector(h.effector) == robot::RobotModel::npos) {
-        faults.push_back({0, fmt::format("unknown effector '{}' for robot type {}", h.effector, a->robot_type)});
+        faults.push_back(
+            {0, fmt::format("unknown effector '{}' for robot type {}", h.effector, a->robot_type)});
       } else if (!std::isfinite(h.velocity)) {
         faults.push_back({0, fmt::format("effector '{}': value is not a finite number", h.effector)});
       } else {
@@ -237,7 +239,8 @@ bool Simulation::receive(AgentId id, std::string_view message) {
   return true;
 }
 
-// --- trainer ---------------------------------------------------------------------------------------------------
+// --- trainer
+// ---------------------------------------------------------------------------------------------------
 
 void Simulation::receive_trainer(std::string_view message, const std::string& client) {
   std::vector<protocol::ActionFault> faults;
@@ -305,7 +308,8 @@ void Simulation::apply_trainer(const protocol::TrainerCommand& command) {
           }
           if (monitor_) {
             const Agent* sel = selected_ ? find(*selected_) : nullptr;
-            monitor_->select_robot(sel && sel->robot ? std::optional<std::size_t>(*sel->robot) : std::nullopt);
+            monitor_->select_robot(sel && sel->robot ? std::optional<std::size_t>(*sel->robot)
+                                                     : std::nullopt);
           }
         } else if constexpr (std::is_same_v<T, protocol::TrainerKill>) {
           Agent* a = selected_or(c.unum, c.team);
@@ -328,7 +332,8 @@ void Simulation::apply_trainer(const protocol::TrainerCommand& command) {
       command);
 }
 
-// --- the cycle -------------------------------------------------------------------------------------------------
+// --- the cycle
+// -------------------------------------------------------------------------------------------------
 
 SyncState Simulation::sync_state(AgentId id) const {
   const Agent* a = find(id);
@@ -454,7 +459,8 @@ void Simulation::apply_init(Agent& a, const protocol::InitAction& init) {
     fault(a, fmt::format("init: both sides are taken, team '{}' refused", *init.team));
     return;
   }
-  const Side side = side_known ? *side_known : (game_.team_name(Side::Left).empty() ? Side::Left : Side::Right);
+  const Side side =
+      side_known ? *side_known : (game_.team_name(Side::Left).empty() ? Side::Left : Side::Right);
   auto taken = [&](int n) { return find_agent(side, n).has_value(); };
   int unum = wanted;
   if (unum == 0) {
@@ -613,14 +619,16 @@ void Simulation::build_perception(Agent& a) {
         break;
       }
       case robot::PerceptorSlot::Kind::Vision:
-        if (vision_now && a.vision) w.see(a.vision->see(sim::camera_pose(*world_, rid), vision_scene(), a.vision_rng));
+        if (vision_now && a.vision)
+          w.see(a.vision->see(sim::camera_pose(*world_, rid), vision_scene(), a.vision_rng));
         break;
     }
   }
   ++a.perceptions_built;
 }
 
-// --- monitor ----------------------------------------------------------------------------------------------------
+// --- monitor
+// ----------------------------------------------------------------------------------------------------
 
 void Simulation::set_monitor_sink(MonitorSink sink) {
   monitor_sink_ = std::move(sink);
@@ -644,7 +652,8 @@ void Simulation::send_monitor() {
   monitor_sink_(message, full);
 }
 
-// --- queries ---------------------------------------------------------------------------------------------------
+// --- queries
+// ---------------------------------------------------------------------------------------------------
 
 std::vector<AgentInfo> Simulation::agents() const {
   std::vector<AgentInfo> out;

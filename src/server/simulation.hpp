@@ -42,20 +42,20 @@ using AgentId = std::uint64_t;
 
 struct SimulationOptions {
   std::uint64_t seed = 0;
-  bool noise = true;                            // vision noise and beam noise
-  std::optional<sim::PhysicsMode> physics;      // overrides the spec's mode
-  std::optional<sim::SimSpec> spec;             // default_sim_spec() when absent
-  std::filesystem::path data_dir;               // robot models (KICKLAB_DATA_DIR when empty)
-  std::size_t max_robots = 22;                  // 11 a side
-  int monitor_interval = 2;                     // cycles between monitor frames (0.04 s)
+  bool noise = true;                        // vision noise and beam noise
+  std::optional<sim::PhysicsMode> physics;  // overrides the spec's mode
+  std::optional<sim::SimSpec> spec;         // default_sim_spec() when absent
+  std::filesystem::path data_dir;           // robot models (KICKLAB_DATA_DIR when empty)
+  std::size_t max_robots = 22;              // 11 a side
+  int monitor_interval = 2;                 // cycles between monitor frames (0.04 s)
 };
 
 // How an agent stands with respect to the sync-mode barrier of the next cycle.
 enum class SyncState {
-  NotWaitedFor,      // no robot yet (or killed), skipped, or in-process
-  Ready,             // sent (syn), or answered during its first 5 perceptor cycles
-  Handshake,         // in its first 5 perceptor cycles and silent since its last perception
-  Waiting,           // has a robot and has not sent (syn) since the last cycle
+  NotWaitedFor,  // no robot yet (or killed), skipped, or in-process
+  Ready,         // sent (syn), or answered during its first 5 perceptor cycles
+  Handshake,     // in its first 5 perceptor cycles and silent since its last perception
+  Waiting,       // has a robot and has not sent (syn) since the last cycle
 };
 
 // A read-only view of one agent, for tests, tools and the benchmark.
@@ -85,7 +85,7 @@ class Simulation {
   // --- agents -------------------------------------------------------------------------------------------
   AgentId connect(std::string label);  // a new TCP connection: no robot until its scene is applied
   AgentId connect_inprocess(std::unique_ptr<InProcessAgent> agent, std::string label = {});
-  void disconnect(AgentId id);         // removes the robot; the id is not reused
+  void disconnect(AgentId id);  // removes the robot; the id is not reused
   // One framed message from an agent. Decoded and checked now (faults are logged, one line, and returned);
   // applied in the next cycle's step 1. Returns false when the agent is unknown.
   bool receive(AgentId id, std::string_view message);
@@ -94,7 +94,8 @@ class Simulation {
   std::string describe(AgentId id) const;  // label plus team and unum when known
 
   // --- trainer / monitor ----------------------------------------------------------------------------------
-  // One framed trainer message: decoded now (faults logged against `client`), applied at the next cycle start.
+  // One framed trainer message: decoded now (faults logged against `client`), applied at the next cycle
+  // start.
   void receive_trainer(std::string_view message, const std::string& client = "trainer");
   bool quit_requested() const { return quit_requested_; }  // after (killsim)
   void request_full_state() { full_state_requested_ = true; }
@@ -119,7 +120,8 @@ class Simulation {
   void set_monitor_sink(MonitorSink sink);
   bool has_monitor() const { return monitor_ != nullptr; }
 
-  // --- state ------------------------------------------------------------------------------------------------
+  // --- state
+  // ------------------------------------------------------------------------------------------------
   double server_time() const { return server_time_; }
   std::uint64_t cycles() const { return cycles_; }
   sim::World& world() { return *world_; }

@@ -1,12 +1,12 @@
 // The perception of a beamed type-0 robot has the structure and item order of rcssserver3d's real messages
 // (../shared/fixtures/rcssserver3d/agent_msgs.txt: type 0, team Test, beamed to (-3, 0), BeforeKickOff):
 // the sequence of item kinds and of HJ/FRP names, with and without See.
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "protocol/perception.hpp"
 #include "server/simulation.hpp"
@@ -25,15 +25,33 @@ std::vector<std::string> structure(const protocol::Perception& p) {
   std::size_t f = 0;
   for (const auto kind : p.order) {
     switch (kind) {
-      case protocol::PerceptKind::Time: out.push_back("time"); break;
-      case protocol::PerceptKind::GameState: out.push_back("GS"); break;
-      case protocol::PerceptKind::Hear: out.push_back("hear"); break;
-      case protocol::PerceptKind::Gyro: out.push_back("GYR"); break;
-      case protocol::PerceptKind::Accel: out.push_back("ACC"); break;
-      case protocol::PerceptKind::Joint: out.push_back("HJ:" + p.joints.at(j++).name); break;
-      case protocol::PerceptKind::Force: out.push_back("FRP:" + p.forces.at(f++).name); break;
-      case protocol::PerceptKind::See: out.push_back("See"); break;
-      case protocol::PerceptKind::Unknown: out.push_back("?"); break;
+      case protocol::PerceptKind::Time:
+        out.push_back("time");
+        break;
+      case protocol::PerceptKind::GameState:
+        out.push_back("GS");
+        break;
+      case protocol::PerceptKind::Hear:
+        out.push_back("hear");
+        break;
+      case protocol::PerceptKind::Gyro:
+        out.push_back("GYR");
+        break;
+      case protocol::PerceptKind::Accel:
+        out.push_back("ACC");
+        break;
+      case protocol::PerceptKind::Joint:
+        out.push_back("HJ:" + p.joints.at(j++).name);
+        break;
+      case protocol::PerceptKind::Force:
+        out.push_back("FRP:" + p.forces.at(f++).name);
+        break;
+      case protocol::PerceptKind::See:
+        out.push_back("See");
+        break;
+      case protocol::PerceptKind::Unknown:
+        out.push_back("?");
+        break;
     }
   }
   return out;
@@ -66,7 +84,8 @@ TEST(FixtureStructure, StandingBeamedRobotMatchesTheRecordedItemOrderWithAndWith
   SimulationOptions o;
   o.seed = 4;
   Simulation sim(o);
-  auto* agent = new test::RecordingAgent({}, [&sent](std::size_t i, std::string_view) { return sent.at(i + 1); });
+  auto* agent =
+      new test::RecordingAgent({}, [&sent](std::size_t i, std::string_view) { return sent.at(i + 1); });
   agent->set_scene(sent.at(0));
   sim.connect_inprocess(std::unique_ptr<InProcessAgent>(agent));
   for (int k = 0; k < 40; ++k) sim.cycle();  // beamed, fallen the 1.6 cm, standing on both feet

@@ -1,9 +1,9 @@
 // say / hear (rcssserver3d.md 2.3, 2.5): self, direction in the team-flipped field frame, the hearing
 // capacity, the 50 m range, and bad messages dropped.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <memory>
-
-#include <gtest/gtest.h>
 
 #include "protocol/perception.hpp"
 #include "server/hearing.hpp"
@@ -16,9 +16,10 @@ using server::test::RecordingAgent;
 
 TEST(Hearing, SelfMateAndOpponentWithCapacity) {
   Listener me{1, "A", protocol::Side::Left, {-3, 0, 0.4}};
-  std::vector<Utterance> said = {
-      {1, "A", {-3, 0, 0.4}, "mine"}, {2, "A", {-2, 2, 0.4}, "mate1"}, {3, "A", {0, 0, 0.4}, "mate2"},
-      {4, "B", {-3, -1, 0.4}, "opp"}};
+  std::vector<Utterance> said = {{1, "A", {-3, 0, 0.4}, "mine"},
+                                 {2, "A", {-2, 2, 0.4}, "mate1"},
+                                 {3, "A", {0, 0, 0.4}, "mate2"},
+                                 {4, "B", {-3, -1, 0.4}, "opp"}};
   HearingCapacity cap;
   auto h = hear(me, said, cap, 1.5, 50.0);
   ASSERT_EQ(h.size(), 3u);
@@ -73,7 +74,9 @@ TEST(Hearing, InTheSimulationASayIsHeardByTheSpeakerAndAMateTwoCyclesLater) {
   sim.connect_inprocess(std::unique_ptr<InProcessAgent>(t2));
   sim.connect_inprocess(std::unique_ptr<InProcessAgent>(bad));
   for (int k = 0; k < 16; ++k) sim.cycle();
-  auto hears = [](const RecordingAgent* a, std::size_t i) { return protocol::parse_perception(a->perceptions.at(i)).hear; };
+  auto hears = [](const RecordingAgent* a, std::size_t i) {
+    return protocol::parse_perception(a->perceptions.at(i)).hear;
+  };
   // Said in reply to perception 10: heard in perception 12 (t + 0.04), like any action.
   EXPECT_TRUE(hears(t1, 11).empty());
   const auto self = hears(t1, 12);

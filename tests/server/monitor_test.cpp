@@ -1,8 +1,8 @@
 // The monitor/trainer port: a full state first, then an update every 2nd cycle, decodable with
 // protocol::MonitorDecoder; trainer commands sent there take effect (rcssserver3d.md 7).
-#include <thread>
-
 #include <gtest/gtest.h>
+
+#include <thread>
 
 #include "protocol/monitor_decoder.hpp"
 #include "tcp_support.hpp"

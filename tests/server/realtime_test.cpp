@@ -1,9 +1,9 @@
 // Real-time mode: 20 ms wall-clock cycles, 50 cycles/s within 2% over 10 s, and a late agent does not slow
 // the server down: its actions simply apply to a later cycle (issue 2, acceptance 3).
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "tcp_support.hpp"
 
@@ -16,7 +16,8 @@ TEST(RealTime, HoldsFiftyCyclesPerSecondWithinTwoPercentOverTenSecondsWithAPromp
   RunningServer srv(tcp_options(false), RunLimits{std::nullopt, 10.0, {}});
   TcpAgentResult prompt;
   std::atomic<std::size_t> late_replies{0};
-  std::thread prompt_thread([&] { prompt = run_tcp_agent(srv.port(), ScriptedAgentConfig{}, 100000, 2000ms); });
+  std::thread prompt_thread(
+      [&] { prompt = run_tcp_agent(srv.port(), ScriptedAgentConfig{}, 100000, 2000ms); });
   std::thread late_thread([&] {
     ScriptedAgentConfig c;
     c.beam_x = -6;
@@ -36,8 +37,8 @@ TEST(RealTime, HoldsFiftyCyclesPerSecondWithinTwoPercentOverTenSecondsWithAPromp
   prompt_thread.join();
   late_thread.join();
   const double rate = static_cast<double>(stats.cycles) / stats.wall_seconds;
-  std::cout << "[ measure ] real time: " << stats.cycles << " cycles in " << stats.wall_seconds << " s = " << rate
-            << " cycles/s\n";
+  std::cout << "[ measure ] real time: " << stats.cycles << " cycles in " << stats.wall_seconds
+            << " s = " << rate << " cycles/s\n";
   EXPECT_NEAR(rate, 50.0, 1.0);
   EXPECT_NEAR(static_cast<double>(stats.cycles), 500.0, 10.0);
   // The prompt agent got one perception per cycle, in order.

@@ -2,11 +2,11 @@
 // action latency and determinism (rcssserver3d.md 1, 2.2, 2.3, 8.1).
 #include "server/simulation.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <memory>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "protocol/perception.hpp"
 #include "test_agents.hpp"
@@ -75,7 +75,8 @@ std::vector<AgentId> connect_inits(Simulation& sim, const std::vector<std::pair<
   for (const auto& [team, unum] : inits) {
     ids.push_back(sim.connect_inprocess(std::make_unique<RecordingAgent>(
         ScriptedAgentConfig{}, [team, unum](std::size_t i, std::string_view) {
-          return i == 0 ? "(init (unum " + std::to_string(unum) + ")(teamname " + team + "))" : std::string("(syn)");
+          return i == 0 ? "(init (unum " + std::to_string(unum) + ")(teamname " + team + "))"
+                        : std::string("(syn)");
         })));
     for (int k = 0; k < 3; ++k) sim.cycle();
   }
@@ -138,7 +139,9 @@ TEST(Simulation, AnActionRepliedToPerceptionTFirstShowsAtTPlus004) {
   });
   sim.connect_inprocess(std::unique_ptr<InProcessAgent>(agent));
   for (int k = 0; k < 20; ++k) sim.cycle();
-  auto hj1 = [&](std::size_t i) { return protocol::parse_perception(agent->perceptions.at(i)).joint("hj1")->angle_deg; };
+  auto hj1 = [&](std::size_t i) {
+    return protocol::parse_perception(agent->perceptions.at(i)).joint("hj1")->angle_deg;
+  };
   auto stamp = [&](std::size_t i) { return *protocol::parse_perception(agent->perceptions.at(i)).time; };
   EXPECT_NEAR(hj1(10), 0.0, 0.01);
   EXPECT_NEAR(hj1(11), 0.0, 0.01);  // t + 0.02: not yet

@@ -1,11 +1,11 @@
 // Bad input over TCP against a running sync-mode server (issue 2, "Bad input"): each fault gets one log
 // line naming the client, the client is answered or dropped, and a well-behaved agent connected at the same
 // time gets every perception in order.
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <random>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "tcp_support.hpp"
 
@@ -30,12 +30,14 @@ class FaultBench {
  public:
   FaultBench()
       : srv_(fault_options(), RunLimits{std::nullopt, 60.0, [this](const Simulation& sim) {
-               // Runs in the server's thread between cycles: the only place the test reads its state.
-               cycles_ = sim.cycles();
-               robots_ = sim.robot_count();
-               return done_.load();
-             }}) {
-    good_thread_ = std::thread([this] { good_ = run_tcp_agent(srv_.port(), ScriptedAgentConfig{}, 1000000); });
+                                          // Runs in the server's thread between cycles: the only place the
+                                          // test reads its state.
+                                          cycles_ = sim.cycles();
+                                          robots_ = sim.robot_count();
+                                          return done_.load();
+                                        }}) {
+    good_thread_ =
+        std::thread([this] { good_ = run_tcp_agent(srv_.port(), ScriptedAgentConfig{}, 1000000); });
     // Let the good agent get going before the bad client arrives.
     while (cycles_ < 20) std::this_thread::sleep_for(1ms);
   }
@@ -182,7 +184,7 @@ TEST(TcpFaults, SilentConnectionNeverHoldsACycleAndIsDropped) {
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_TRUE(silent.wait_closed(5000ms));
   const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_GT(waited, 0.4);  // silent_timeout 0.5 s
+  EXPECT_GT(waited, 0.4);               // silent_timeout 0.5 s
   EXPECT_GT(bench.cycles() - c0, 50u);  // the good agent's cycles went on meanwhile
   EXPECT_EQ(log.count({name, "no valid scene"}), 1u);
   expect_good_agent_unharmed(bench.finish());
@@ -221,7 +223,8 @@ TEST(TcpFaults, AgentThatStopsSendingSynIsSkippedThenDropped) {
   // The stall cost the good agent one wait of about the skip timeout, not one per cycle.
   double longest = 0;
   for (std::size_t i = 1; i < good.arrivals.size(); ++i) {
-    longest = std::max(longest, std::chrono::duration<double>(good.arrivals[i] - good.arrivals[i - 1]).count());
+    longest =
+        std::max(longest, std::chrono::duration<double>(good.arrivals[i] - good.arrivals[i - 1]).count());
   }
   EXPECT_GT(longest, 0.25);
   EXPECT_LT(longest, 0.8);

@@ -21,7 +21,8 @@ inline ServerOptions tcp_options(bool sync, std::uint64_t seed = 1) {
 
 class RunningServer {
  public:
-  RunningServer(ServerOptions options, RunLimits limits) : server_(std::make_unique<Server>(std::move(options))) {
+  RunningServer(ServerOptions options, RunLimits limits)
+      : server_(std::make_unique<Server>(std::move(options))) {
     thread_ = std::thread([this, limits] { stats_ = server_->run(limits); });
   }
   ~RunningServer() {

@@ -1,10 +1,10 @@
 // Sync mode over TCP with 1 and 22 agents, and byte-identical perceptions on the TCP and the in-process
 // paths for the same seed (issue 2, acceptance 3).
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <iostream>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "server/scripted_agent.hpp"
 #include "tcp_support.hpp"
@@ -64,8 +64,8 @@ TEST(TcpSync, TwentyTwoAgentsEachGetEveryPerceptionAndTheirRobotsExist) {
     EXPECT_TRUE(results[k].closed) << "agent " << k;
   }
   (void)measured_cycles;
-  std::cout << "[ measure ] sync, 22 TCP agents (stand), whole run incl. connecting: " << stats.cycles_per_second()
-            << " cycles/s over " << stats.cycles << " cycles\n";
+  std::cout << "[ measure ] sync, 22 TCP agents (stand), whole run incl. connecting: "
+            << stats.cycles_per_second() << " cycles/s over " << stats.cycles << " cycles\n";
 }
 
 TEST(TcpSync, TwentyTwoAgentsCyclesPerSecond) {
@@ -76,12 +76,13 @@ TEST(TcpSync, TwentyTwoAgentsCyclesPerSecond) {
   const auto port = server->agent_port();
   std::vector<std::thread> clients;
   for (const auto& c : configs) clients.emplace_back([port, c] { run_tcp_agent(port, c, 100000); });
-  server->run(RunLimits{std::nullopt, 60.0, [](const Simulation& sim) { return sim.robot_count() == 22 && sim.cycles() > 60; }});
+  server->run(RunLimits{std::nullopt, 60.0,
+                        [](const Simulation& sim) { return sim.robot_count() == 22 && sim.cycles() > 60; }});
   const auto stats = server->run(RunLimits{200, 60.0, {}});
   EXPECT_EQ(stats.cycles, 200u);
   EXPECT_EQ(server->simulation().robot_count(), 22u);
-  std::cout << "[ measure ] sync, 22 TCP agents (wiggle): " << stats.cycles_per_second() << " cycles/s, ODE share "
-            << stats.ode_seconds / stats.wall_seconds << "\n";
+  std::cout << "[ measure ] sync, 22 TCP agents (wiggle): " << stats.cycles_per_second()
+            << " cycles/s, ODE share " << stats.ode_seconds / stats.wall_seconds << "\n";
   server.reset();
   for (auto& t : clients) t.join();
 }

@@ -1,23 +1,21 @@
 #pragma once
 // Helpers for the server tests: an in-process agent whose replies the test scripts and which records what
 // it was sent, a blocking TCP client that speaks the framing, and a log sink that counts log lines.
+#include <poll.h>
+#include <spdlog/sinks/ringbuffer_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <asio.hpp>
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <poll.h>
-
-#include <algorithm>
-#include <initializer_list>
-
-#include <asio.hpp>
-#include <spdlog/sinks/ringbuffer_sink.h>
-#include <spdlog/spdlog.h>
 
 #include "protocol/framing.hpp"
 #include "protocol/perception.hpp"
@@ -98,7 +96,8 @@ class TcpClient {
   bool wait_closed(std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (!closed_ && std::chrono::steady_clock::now() < deadline) {
-      receive(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));
+      receive(
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()));
     }
     return closed_;
   }
@@ -122,7 +121,9 @@ class TcpClient {
 // Captures every log line while alive.
 class LogCapture {
  public:
-  LogCapture() : sink_(std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(10000)), previous_(spdlog::default_logger()) {
+  LogCapture()
+      : sink_(std::make_shared<spdlog::sinks::ringbuffer_sink_mt>(10000)),
+        previous_(spdlog::default_logger()) {
     auto logger = std::make_shared<spdlog::logger>("test", sink_);
     logger->set_level(spdlog::level::info);
     spdlog::set_default_logger(logger);

@@ -1,10 +1,10 @@
 // Trainer commands (rcssserver3d.md 7.3), each with an effect that can be observed in the world or in the
 // agents' perceptions; and the beam rules (2.5, 6.6).
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <memory>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "protocol/perception.hpp"
 #include "server/simulation.hpp"
@@ -40,8 +40,12 @@ struct Fixture {
   void cycles(int n) {
     for (int k = 0; k < n; ++k) sim->cycle();
   }
-  Eigen::Vector3d torso(std::size_t k) const { return sim->world().torso_pose(*sim->agent(ids[k])->robot).translation(); }
-  protocol::Perception last(std::size_t k) const { return protocol::parse_perception(sim->next_perception(ids[k])); }
+  Eigen::Vector3d torso(std::size_t k) const {
+    return sim->world().torso_pose(*sim->agent(ids[k])->robot).translation();
+  }
+  protocol::Perception last(std::size_t k) const {
+    return protocol::parse_perception(sim->next_perception(ids[k]));
+  }
 
   std::unique_ptr<Simulation> sim;
   std::vector<AgentId> ids;
