@@ -246,7 +246,11 @@ void Simulation::receive_trainer(std::string_view message, const std::string& cl
   std::vector<protocol::ActionFault> faults;
   auto commands = protocol::decode_trainer(message, faults);
   if (!faults.empty()) log_.report(client, join_faults(faults));
-  for (auto& c : commands) trainer_queue_.push_back(std::move(c));
+  for (auto& c : commands) {
+    // (killsim) takes effect at once: in sync mode without agents no cycle would come to apply it.
+    if (std::holds_alternative<protocol::TrainerKillSim>(c)) quit_requested_ = true;
+    trainer_queue_.push_back(std::move(c));
+  }
 }
 
 Simulation::Agent* Simulation::selected_or(std::optional<int> unum, std::optional<Side> team) {
