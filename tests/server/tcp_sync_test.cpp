@@ -6,8 +6,11 @@
 #include <iostream>
 #include <thread>
 
+#include "protocol/perception.hpp"
 #include "server/scripted_agent.hpp"
 #include "tcp_support.hpp"
+
+using namespace std::chrono_literals;
 
 using namespace kicklab;
 using namespace kicklab::server;
@@ -111,4 +114,30 @@ TEST(TcpSync, SameSeedGivesByteIdenticalPerceptionsOverTcpAndInProcess) {
     with_see += r.perceptions[i].find("(See ") != std::string::npos ? 1 : 0;
   }
   EXPECT_EQ(with_see, 50u);  // noisy vision included
+}
+
+TEST(TcpSync, AnActionRepliedToPerceptionTFirstShowsAtTPlus004OverTcp) {
+  RunningServer srv(tcp_options(true, 3), RunLimits{40, 30.0, {}});
+  TcpClient client(srv.port());
+  client.send("(scene rsg/agent/nao/nao.rsg)");
+  std::vector<protocol::Perception> got;
+  for (int i = 0; i < 39; ++i) {
+    auto p = client.receive(3000ms);
+    ASSERT_TRUE(p.has_value()) << i;
+    got.push_back(protocol::parse_perception(*p));
+    if (i == 0) {
+      client.send("(init (unum 1)(teamname Lat))(syn)");
+    } else if (i == 20) {
+      client.send("(he1 2.0)(syn)");
+    } else if (i == 21) {
+      client.send("(he1 0.0)(syn)");
+    } else {
+      client.send("(syn)");
+    }
+  }
+  srv.join();
+  EXPECT_NEAR(got[21].joint("hj1")->angle_deg, 0.0, 0.01);  // t + 0.02: not yet
+  EXPECT_NEAR(*got[22].time - *got[20].time, 0.04, 1e-9);
+  EXPECT_GT(got[22].joint("hj1")->angle_deg, 1.5);  // t + 0.04: one step at 2 rad/s
+  EXPECT_LT(got[22].joint("hj1")->angle_deg, 2.5);
 }
