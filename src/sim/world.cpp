@@ -165,6 +165,10 @@ struct World::Impl {
     std::vector<Vec3> force_sum, centre_sum;
     std::vector<double> force_weight;
     std::vector<int> contact_count;
+    // Asleep robot (see collide_all): per force sensor, whether its geom touches the ground or a static
+    // box this pass, and the last reading that came from contact joint feedback, which FRP repeats.
+    std::vector<bool> asleep_touch;
+    std::vector<ForceReading> last_fed;
   };
 
   struct SensorContact {
@@ -352,6 +356,8 @@ struct World::Impl {
     r->centre_sum.assign(ns, Vec3::Zero());
     r->force_weight.assign(ns, 0.0);
     r->contact_count.assign(ns, 0);
+    r->asleep_touch.assign(ns, false);
+    r->last_fed.assign(ns, ForceReading{});
   }
 
   // Fast mode's robot: hinge groups merged (fast_joint_groups.hpp), their mass-only spheres lumped into the
@@ -649,6 +655,36 @@ struct World::Impl {
     return n;
   }
 
+  // Whether two geoms touch, without a contact joint: for an asleep robot against static geoms, where ODE's
+  // step would not touch the joint (its only body is disabled, so it is in no island).
+  bool touches(dGeomID g1, dGeomID g2) {
+    return dCollide(g1, g2, 1, &contact_buffer[0].geom, sizeof(dContact)) > 0;
+  }
+
+  // An asleep robot's colliders against the ground and the static boxes. rcssserver3d keeps reporting
+  // these pairs (ODE leaves the geoms of disabled bodies enabled, so dSpaceCollide still finds them) and
+  // makes contact joints for them, but dWorldStep leaves joints of disabled bodies out of its islands and
+  // never writes their dJointFeedback: ForceResistancePerceptor then repeats its last values. Recorded in
+  // agent_msgs.txt 52..78 (FRP every percept, c and f frozen at the last awake values, rf 22.59 N and lf
+  // 22.60 N) and in rules_agent_T1/T2.txt; FRP stops only once a trainer (pos ..) lifts the feet off the
+  // ground (79). This contradicts the spec's "a robot whose bodies ODE has auto-disabled gets no contacts,
+  // so no FRP" (2.3, quirk 8): the recordings win. No joints are made: they would change nothing in the
+  // step.
+  void touch_static_asleep(Robot& r, bool record) {
+    for (Collider& c : r.colliders) {
+      bool ground_touch = false, obstacle_touch = false;
+      if (r.aabb.v[4] <= 0.0 && c.aabb.v[4] <= 0.0) ground_touch = touches(c.geom, ground);
+      for (std::size_t o = 0; o < obstacles.size() && !obstacle_touch; ++o)
+        obstacle_touch = r.aabb.overlaps(obstacle_aabbs[o]) && c.aabb.overlaps(obstacle_aabbs[o]) &&
+                         touches(c.geom, obstacles[o]);
+      if (c.sensor >= 0 && (ground_touch || obstacle_touch))
+        r.asleep_touch[static_cast<std::size_t>(c.sensor)] = true;
+      if (!record) continue;
+      if (ground_touch) robot_event(r, c, ContactEvent::Other::Ground);
+      if (obstacle_touch) robot_event(r, c, ContactEvent::Other::Obstacle);
+    }
+  }
+
   void robot_event(const Robot& r, const Collider& c, ContactEvent::Other other, RobotId other_robot = 0) {
     ContactEvent e;
     e.other = other;
@@ -674,11 +710,12 @@ struct World::Impl {
                   PairKind::BallObstacle, record);
     }
 
-    // Refresh the robots' boxes; a robot whose bodies all sleep makes no contacts with static things
-    // (rcssserver3d sends no FRP while a robot is auto-disabled).
+    // Refresh the robots' boxes; a robot whose bodies all sleep makes no contact joints with static things
+    // (they would be in no island), but its geoms are still tested (touch_static_asleep).
     for (auto& rp : robots) {
       Robot& r = *rp;
       r.awake = false;
+      std::fill(r.asleep_touch.begin(), r.asleep_touch.end(), false);
       bool first = true;
       for (Collider& c : r.colliders) {
         c.aabb = geom_aabb(c.geom);
@@ -718,6 +755,8 @@ struct World::Impl {
               robot_event(r, c, ContactEvent::Other::Obstacle);
           }
         }
+      } else {
+        touch_static_asleep(r, record);
       }
       // Ball (skipped only when both sleep).
       if ((r.awake || ball_awake) && r.aabb.overlaps(ball_box)) {
@@ -865,8 +904,12 @@ struct World::Impl {
         ForceReading& fr = r.sensors.forces[s];
         fr.touching = r.contact_count[s] > 0;
         if (!fr.touching) {
-          fr.force.setZero();
-          fr.center.setZero();
+          // Asleep on the ground: the perceptor reads feedback that dWorldStep no longer writes, i.e. the
+          // last values (see touch_static_asleep). Kept in the foot's frame, which is exact for a robot
+          // that did not move since; a sleeping robot moved by the trainer with its feet still on the
+          // ground would turn rcssserver3d's world-frame f, a detail no recording shows.
+          fr = r.asleep_touch[s] ? r.last_fed[s] : ForceReading{};
+          fr.touching = r.asleep_touch[s];
           continue;
         }
         const Eigen::Isometry3d frame = frame_pose(r, r.model.force_sensors[s].body);
@@ -875,6 +918,7 @@ struct World::Impl {
         const Vec3 centre = r.force_weight[s] > 0.0 ? Vec3(r.centre_sum[s] / r.force_weight[s]) : p;
         fr.force = rot.transpose() * r.force_sum[s];
         fr.center = rot.transpose() * (centre - p);
+        r.last_fed[s] = fr;
       }
     }
   }
@@ -984,8 +1028,10 @@ void World::place_robot(RobotId id, const Eigen::Vector3d& torso_position, doubl
 void World::place_robot(RobotId id, const Eigen::Vector3d& torso_position, double yaw, MoveTiming timing) {
   Impl::Robot& r = impl_->robot(id);
   if (timing == MoveTiming::AfterAccelSample) impl_->remember_for_accelerometer(r);
+  // No dBodyEnable, like translate_robot: rcssserver3d's beam and trainer (move ..) leave a sleeping robot
+  // asleep, hanging where it was put (agent_msgs.txt after the trainer move at ~103: ACC 9.81, GYR 0, no
+  // FRP; rules_agent_O1.txt after its beam and its repos). Spec 7.3 and quirk 13.
   impl_->rigid_move(r, torso_position, yaw_rotation(yaw));
-  for (dBodyID b : r.ode_bodies) dBodyEnable(b);
 }
 
 void World::translate_robot(RobotId id, const Eigen::Vector3d& torso_position) {

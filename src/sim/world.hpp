@@ -18,7 +18,9 @@ namespace kicklab::sim {
 using RobotId = std::size_t;  // stable for a robot's lifetime; ids are not reused within one World
 
 struct ForceReading {
-  bool touching = false;                             // FRP is sent only while in contact
+  // FRP is sent only while in contact. While the robot is asleep (auto-disabled) and the body still touches
+  // the ground or a goal/wall, touching stays true with the last awake force and centre, as rcssserver3d.
+  bool touching = false;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  // force-weighted contact centre, body-local frame
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   // summed contact force (N), body-local frame
 };
@@ -67,7 +69,8 @@ class World {
   bool set_joint_velocity(RobotId id, std::size_t joint, double rad_per_s);
 
   // beam / trainer move: the whole robot is moved rigidly, torso upright with absolute yaw (rad about world
-  // z, same convention as add_robot), all velocities zeroed.
+  // z, same convention as add_robot), all velocities zeroed. A sleeping robot is not woken (it hangs where
+  // it is put, as in rcssserver3d).
   void place_robot(RobotId id, const Eigen::Vector3d& torso_position, double yaw);
   // rcssserver3d samples the accelerometer ((v - v_prev)/dt - g) at the start of each step, in
   // PrePhysicsUpdate. A trainer command or an init move happens before that sample, so the next ACC already

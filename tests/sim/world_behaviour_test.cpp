@@ -32,11 +32,23 @@ TEST_P(WorldModes, IdleRobotFallsAsleepAndTrainerPosLeavesItHanging) {
   for (run.world.step(); k < 500 && run.world.robot_enabled(run.id); ++k) run.world.step();
   std::printf("idle robot asleep after %d cycles\n", k);
   ASSERT_FALSE(run.world.robot_enabled(run.id)) << "an idle standing robot should auto-disable";
-  run.world.step();
-  EXPECT_FALSE(run.world.sensors(run.id).forces[0].touching) << "no FRP while asleep (quirk 8)";
+  // Asleep on its feet, FRP goes on with the last awake readings, frozen (agent_msgs.txt 52..78, against the
+  // spec's quirk 8): it stands on both feet with half its weight each, about 25 N for the type 0 Nao.
+  const std::vector<ForceReading> last = run.world.sensors(run.id).forces;
+  ASSERT_EQ(last.size(), 2u);
+  for (int i = 0; i < 30; ++i) run.world.step();
+  for (std::size_t s = 0; s < last.size(); ++s) {
+    const ForceReading& f = run.world.sensors(run.id).forces[s];
+    EXPECT_TRUE(f.touching) << "foot " << s;
+    EXPECT_GT(f.force.z(), 15.0) << "foot " << s;
+    EXPECT_EQ(f.force, last[s].force) << "foot " << s;
+    EXPECT_EQ(f.center, last[s].center) << "foot " << s;
+  }
   const Eigen::Isometry3d before = run.world.torso_pose(run.id);
   run.world.translate_robot(run.id, {3.0, 2.0, 0.9});
   for (int i = 0; i < 20; ++i) run.world.step();
+  // Lifted off the ground, still asleep: no FRP.
+  for (const ForceReading& f : run.world.sensors(run.id).forces) EXPECT_FALSE(f.touching);
   const Eigen::Isometry3d after = run.world.torso_pose(run.id);
   EXPECT_NEAR((after.translation() - Eigen::Vector3d(3.0, 2.0, 0.9)).norm(), 0.0, 1e-9);
   EXPECT_NEAR((after.linear() - before.linear()).norm(), 0.0, 1e-9);
@@ -45,6 +57,23 @@ TEST_P(WorldModes, IdleRobotFallsAsleepAndTrainerPosLeavesItHanging) {
   EXPECT_TRUE(run.world.set_joint_velocity(run.id, 0, 0.0));
   for (int i = 0; i < 50; ++i) run.step_zero();
   EXPECT_LT(run.world.torso_pose(run.id).translation().z(), 0.5);
+}
+
+TEST_P(WorldModes, BeamOrMoveOfASleepingRobotLeavesItHangingAsleep) {
+  NaoRun run(GetParam());
+  int k = 0;
+  for (run.world.step(); k < 500 && run.world.robot_enabled(run.id); ++k) run.world.step();
+  ASSERT_FALSE(run.world.robot_enabled(run.id));
+  // As rcssserver3d does for agent O1 of rules_agent_O1.txt (beam, repos) and for the trainer (move ..) in
+  // agent_msgs.txt: the robot is turned upright at the new place and hangs there.
+  run.world.place_robot(run.id, {1.0, -2.0, 0.6}, 0.7);
+  for (int i = 0; i < 20; ++i) run.world.step();
+  EXPECT_FALSE(run.world.robot_enabled(run.id));
+  const Eigen::Isometry3d t = run.world.torso_pose(run.id);
+  EXPECT_NEAR((t.translation() - Eigen::Vector3d(1.0, -2.0, 0.6)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(yaw_of(t), 0.7, 1e-9);
+  EXPECT_NEAR(run.world.sensors(run.id).accel.z(), 9.81, 1e-9);  // hanging: it reads -g, no free fall
+  for (const ForceReading& f : run.world.sensors(run.id).forces) EXPECT_FALSE(f.touching);
 }
 
 TEST_P(WorldModes, PlaceRobotSetsUprightYawAndZeroesVelocities) {
