@@ -195,7 +195,7 @@ void register_server_command(CLI::App& app) {
   cmd->add_option("--bind", args->bind,
                   "address to listen on (rcssserver3d listens on all; 0.0.0.0 for that)")
       ->capture_default_str();
-  cmd->add_option("--physics", args->physics, "exact (dWorldStep, as rcssserver3d) or fast (dWorldQuickStep)")
+  cmd->add_option("--physics", args->physics, "exact (as rcssserver3d: its Nao, dWorldStep) or fast (merged hinge chains, about 4x faster)")
       ->capture_default_str()
       ->check(CLI::IsMember({"exact", "fast"}));
   cmd->add_option("--sync-skip-timeout", args->skip_timeout,

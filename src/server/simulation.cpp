@@ -81,7 +81,9 @@ struct Simulation::Agent {
   HearingCapacity hearing;
   std::optional<std::string> say;
 
-  std::string next_perception;  // built at the end of the previous cycle, sent in step 2
+  std::string next_perception;
+  // rcssserver3d builds a robot one step before its first perception: none is built in the cycle of the scene.
+  bool built_this_cycle = false;  // built at the end of the previous cycle, sent in step 2
 };
 
 Simulation::Simulation(SimulationOptions options)
@@ -434,6 +436,7 @@ void Simulation::apply_scene(Agent& a, const protocol::SceneAction&) {
   if (a.robot) return;
   const robot::RobotModel& m = model(a.robot_type);
   a.robot = world_->add_robot(m, build_position(), 0.0);
+  a.built_this_cycle = true;
   if (monitor_) monitor_->add_robot(*a.robot, m);
   a.vision_rng = derived_rng(options_.seed, 1000 + a.id);
   if (spec_.vision.noise) {
@@ -498,7 +501,9 @@ void Simulation::apply_beam(Agent& a, const protocol::BeamAction& beam) {
     return;
   }
   const Placement p = beam_placement(beam, a.side, spec_, spec_.vision.noise, rng_);
-  world_->place_robot(*a.robot, p.torso, p.yaw);
+  // The beam runs after the accelerometer's sample of this step (init and trainer moves run before it), so
+  // its teleport spike shows one cycle later, as rcssserver3d's 29.42 after a beam.
+  world_->place_robot(*a.robot, p.torso, p.yaw, sim::World::MoveTiming::AfterAccelSample);
 }
 
 void Simulation::remove_robot(Agent& a) {
@@ -528,11 +533,6 @@ void Simulation::pre_physics() {
     }
     a.deferred.clear();
   }
-  if (game_.play_mode() == referee::PlayMode::BeforeKickOff) {
-    // The game is paused and the ball pinned at the centre every cycle (rcssserver3d.md 6.3).
-    world_->set_ball_position(Eigen::Vector3d(0.0, 0.0, spec_.ball.radius));
-    world_->set_ball_velocity(Eigen::Vector3d::Zero());
-  }
 }
 
 void Simulation::cycle() {
@@ -556,15 +556,28 @@ void Simulation::cycle() {
   server_time_ += spec_.physics.cycle;
   ++cycles_;
   // (4) perceptions for the next cycle, and the monitor.
+  ball_shown_ = world_->ball_position();
   build_perceptions();
   if (options_.monitor_interval > 0 && cycles_ % static_cast<std::uint64_t>(options_.monitor_interval) == 0) {
     send_monitor();
+  }
+  // In BeforeKickOff the game is paused and the ball pinned at the centre (rcssserver3d.md 6.3). rcssserver3d
+  // pins it in its rules update after the step, once the scene graph (what vision and monitors show) has
+  // taken the ball's sunk pose: so the pin is the cycle's last act, the step in which PlayOn arrives starts
+  // from the pinned ball, and a trainer's ball command of the next cycle still overrides it.
+  if (game_.play_mode() == referee::PlayMode::BeforeKickOff) {
+    world_->set_ball_position(Eigen::Vector3d(0.0, 0.0, spec_.ball.radius));
+    world_->set_ball_velocity(Eigen::Vector3d::Zero());
   }
 }
 
 void Simulation::build_perceptions() {
   vision_scene_.reset();
   for (auto& p : agents_) {
+    if (p->robot && p->built_this_cycle) {
+      p->built_this_cycle = false;
+      continue;
+    }
     if (p->robot) build_perception(*p);
   }
 }

@@ -134,6 +134,9 @@ class Simulation {
   std::optional<AgentInfo> agent(AgentId id) const;
   std::optional<AgentId> find_agent(protocol::Side side, int unum) const;
   std::size_t robot_count() const;
+  // The ball as the perceptions and the monitor frame built at the end of the last cycle show it: after the
+  // step, before BeforeKickOff's pin moves it back to the centre spot (rcssserver3d shows the sunk ball).
+  const Eigen::Vector3d& ball_position_shown() const { return ball_shown_; }
   // The perception that step 2 of the next cycle will send (empty before the first one is built).
   const std::string& next_perception(AgentId id) const;
 
@@ -179,6 +182,7 @@ class Simulation {
   std::uint64_t cycles_ = 0;
   bool quit_requested_ = false;
   bool full_state_requested_ = true;  // the first monitor frame is a full state
+  Eigen::Vector3d ball_shown_ = Eigen::Vector3d::Zero();
   PerceptionSink perception_sink_;
   MonitorSink monitor_sink_;
   FaultLog log_;

@@ -107,7 +107,7 @@ class World {
   void step();
   const std::vector<ContactEvent>& contacts() const;  // of the last step
 
-  // Wall-clock seconds spent inside ODE's step function (dWorldStep/dWorldQuickStep) since construction.
+  // Wall-clock seconds spent inside ODE's step function (dWorldStep) since construction.
   double ode_seconds() const;
 
  private:

@@ -277,11 +277,9 @@ TEST_F(AgentSessionReplay, GyroAccelAndFootForcesMatchWhileTheRobotIsAwake) {
   EXPECT_LE(f.value, 0.05);   // measured 0.011
 }
 
-// BUG (server, src/server/simulation.cpp): rcssserver3d builds the robot one cycle before the first
-// percept (so at init it has fallen two steps: ACC 29.42 = 3 g) and runs the beam after the accelerometer
-// sample (ACC 0.00 then 9.81), as tests/sim/types_test.cpp reproduces with World::MoveTiming. kicklab's
-// Simulation sends the first percept after one step (ACC 19.62 at init) and beams with BeforeAccelSample
-// (ACC 9.81 then 0.00).
+// rcssserver3d builds the robot one cycle before the first percept (so at init it has fallen two steps:
+// ACC 29.42 = 3 g) and runs the beam after the accelerometer sample (ACC 0.00 then 9.81); kicklab's
+// Simulation does the same (World::MoveTiming::AfterAccelSample for the beam).
 TEST_F(AgentSessionReplay, AccelerometerSpikesOfInitAndBeamAsRecorded) {
   for (std::size_t k = 0; k < kFirstFrp + 2; ++k) {
     EXPECT_NEAR(ours()[k].accel->value.z(), theirs()[k].accel->value.z(), 0.015)
@@ -289,10 +287,9 @@ TEST_F(AgentSessionReplay, AccelerometerSpikesOfInitAndBeamAsRecorded) {
   }
 }
 
-// BUG (sim, FRP while asleep): rcssserver3d keeps sending FRP, with the last values (22.59 / 22.60 N), while
-// the idle robot is auto-disabled (perceptions ~53..78: every value frozen), and drops it only when the
-// trainer's (pos ..) lifts the sleeping robot off the ground (79: it then hangs, ACC 9.81, no free fall).
-// kicklab stops FRP the moment the robot falls asleep (52).
+// rcssserver3d keeps sending FRP, with the last values (22.59 / 22.60 N), while the idle robot is
+// auto-disabled (perceptions ~53..78: every value frozen), and drops it only when the trainer's (pos ..)
+// lifts the sleeping robot off the ground (79: it then hangs, ACC 9.81, no free fall). So does kicklab.
 TEST_F(AgentSessionReplay, FootForceSensorsReportOnTheSameCyclesUntilTheTrainerMove) {
   std::vector<std::size_t> differ;
   for (std::size_t k = 0; k < kTrainerMove; ++k) {
@@ -306,10 +303,9 @@ TEST_F(AgentSessionReplay, FootForceSensorsReportOnTheSameCyclesUntilTheTrainerM
   EXPECT_EQ(feet(ours()[kFirstFrp]), "rf lf ");
 }
 
-// BUG (server/sim: trainer move wakes a sleeping robot): rcssserver3d's (agent .. (move x y z ang)) moves
-// and rotates the sleeping robot without waking it, like (pos ..): it keeps hanging at z = 0.4 (ACC 9.81,
-// GYR 0, no FRP to the end). kicklab's Simulation uses World::place_robot, which dBodyEnable()s every
-// body, so the robot falls 1.6 cm and lands (ACC 0.01, 0.01, 0.02, 46.33; FRP from 102 on).
+// rcssserver3d's (agent .. (move x y z ang)) moves and rotates the sleeping robot without waking it, like
+// (pos ..): it keeps hanging at z = 0.4 (ACC 9.81, GYR 0, no FRP to the end). World::place_robot does not
+// wake a sleeping robot either.
 TEST_F(AgentSessionReplay, TrainerMoveLeavesTheSleepingRobotHanging) {
   const auto& a = ours();
   const auto& b = theirs();

@@ -171,13 +171,11 @@ TEST(PhysicsReplay, JointProgramMatchesJointsTxtInEveryColumn) {
   EXPECT_LE(e.worst("R"), 1e-4);
 }
 
-// BUG (server, src/server/simulation.cpp pre_physics): rcssserver3d pins the ball in BeforeKickOff after the
+// rcssserver3d pins the ball in BeforeKickOff after the
 // physics step (SoccerRuleAspect, in GameControlServer::Update), after the scene graph took the ball's pose
 // from ODE; so the pinned ball shows 0.0417605 and is still pinned through the step of the cycle in which
-// (playMode PlayOn) is applied. kicklab pins before the step according to the mode after this cycle's
-// trainer commands, so it releases the ball one step earlier: ball z 0.0412516 vs 0.0415065 at the first
-// PlayOn frame (2.5e-4 m too low, converging to the same 0.0402764 rest after 14 frames). The fix: decide
-// the pin by the play mode at the end of the previous cycle.
+// (playMode PlayOn) is applied (ball z 0.0415065 at the first PlayOn frame). kicklab decides the pin by the
+// play mode at the end of the previous cycle, which gives the same step.
 TEST(PhysicsReplay, BallIsReleasedOnTheSameStepAsRecorded) {
   for (const char* name :
        {"fixtures/rcssserver3d-physics/stand.txt", "fixtures/rcssserver3d-physics/joints.txt"}) {

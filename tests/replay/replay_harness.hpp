@@ -141,7 +141,7 @@ class Replay {
     for (const auto& a : sim.agents()) {
       if (a.robot) poses_before[a.id] = sim.world().torso_pose(*a.robot);
     }
-    ball_before = sim.world().ball_position();
+    ball_before = sim.ball_position_shown();  // as rcssserver3d's monitor shows it (before the pin)
     sim.cycle();
   }
   server::Simulation sim;

@@ -321,6 +321,7 @@ Game* RulesGameReplay::game_ = nullptr;
 constexpr std::size_t kT1Goal = 81;  // Goal_Left: rcssserver3d's automatic referee (the next issue's)
 constexpr std::size_t kT2Offset = 3;
 constexpr std::size_t kO1Offset = 8;
+constexpr std::size_t kO1GoalBeam = 151;    // O1's own index: its beam in Goal_Left (referee-driven)
 constexpr std::size_t kO1Repos = 401;        // (repos (unum 1)(team Right)) lifts the sleeping O1 to z = 1.0
 constexpr std::size_t kT2FirstRepeat = 396;  // T2's own index: after (kill (unum 2)(team Left)) (T1 399)
                                              // it gets its last perception (395, stamped 9.20) again
@@ -403,19 +404,20 @@ TEST_F(RulesGameReplay, AKilledAgentGetsItsLastPerceptionAgainAndAgain) {
   EXPECT_NE(t2.ours_text[first_repeat - 2], t2.ours_text[first_repeat - 1]);
 }
 
-// BUG (sim, FRP while asleep; see agent_session_test.cpp): T1 and T2 never send a hinge command; in
-// rcssserver3d they keep FRP rf/lf in every perception for 11 s although they are auto-disabled (T2's last
-// perception before the kill, O1 until its Goal_Left beam lifted it); kicklab drops FRP once they sleep
-// (T1 from perception 23).
+// T1 and T2 never send a hinge command; in rcssserver3d they keep FRP rf/lf in every perception for 11 s
+// although they are auto-disabled (T2 until its kill, O1 until its Goal_Left beam lifted it), and so does
+// kicklab. O1 is compared up to that beam: rcssserver3d's automatic referee put the game in Goal_Left there
+// and honoured the beam; without the referee (the next issue) kicklab is still in PlayOn and ignores it.
 TEST_F(RulesGameReplay, FootForcesOnTheSameCyclesForEveryAgent) {
   for (const auto& [name, run] :
        {std::pair{"T1", &game_->t1}, std::pair{"T2", &game_->t2}, std::pair{"O1", &game_->o1}}) {
-    const Diff d = compare(*run, 0, name == std::string("O1") ? kO1Repos : 10000);
+    const Diff d = compare(*run, 0, name == std::string("O1") ? kO1GoalBeam : 10000);
+    EXPECT_GT(d.compared, 140u) << name;
     EXPECT_EQ(d.frp_presence, 0u) << name << " first at" << list(d.frp_at);
   }
 }
 
-// BUG (server: trainer commands wake a sleeping robot; see agent_session_test.cpp): rcssserver3d's repos
+// rcssserver3d's repos
 // moves the sleeping O1 to (3.6, -10.5, 1.0) without waking it: it hangs there (ACC 9.81, no FRP) to the end.
 // kicklab's robot falls 0.6 m and lands (ACC 0.01 from 402, 233.79 at 420, FRP from 419).
 TEST_F(RulesGameReplay, ReposLeavesTheSleepingRobotHanging) {

@@ -38,12 +38,14 @@ TEST(Simulation, HandshakeBuildsTheRobotThenInitMovesItToItsInitPosition) {
   });
   const AgentId id = sim.connect_inprocess(std::unique_ptr<InProcessAgent>(agent));
   EXPECT_EQ(sim.robot_count(), 0u);
-  sim.cycle();  // scene applied, first perception built (not yet sent)
+  sim.cycle();  // scene applied; no perception yet (rcssserver3d's first comes one step after the build)
   ASSERT_EQ(sim.robot_count(), 1u);
   EXPECT_TRUE(agent->perceptions.empty());
   const Eigen::Vector3d built = sim.world().torso_pose(*sim.agent(id)->robot).translation();
   EXPECT_NEAR(built.y(), -1.0, 0.02);  // the RSG builds the torso at (0, -1, 1.5), then it falls
   EXPECT_GT(built.z(), 1.4);
+  sim.cycle();  // first perception built (not yet sent)
+  EXPECT_TRUE(agent->perceptions.empty());
   sim.cycle();  // first perception sent; the agent answers init
   ASSERT_EQ(agent->perceptions.size(), 1u);
   sim.cycle();  // init applied
@@ -118,11 +120,11 @@ TEST(Simulation, TimeStampsAdvanceByOneCycleAndVisionComesEveryThirdPerception) 
   auto* agent = new RecordingAgent();
   sim.connect_inprocess(std::unique_ptr<InProcessAgent>(agent));
   for (int k = 0; k < 40; ++k) sim.cycle();
-  ASSERT_EQ(agent->perceptions.size(), 39u);
+  ASSERT_EQ(agent->perceptions.size(), 38u);  // the first is built in cycle 2 and sent in cycle 3
   for (std::size_t i = 0; i < agent->perceptions.size(); ++i) {
     const auto p = protocol::parse_perception(agent->perceptions[i]);
     ASSERT_TRUE(p.time);
-    EXPECT_NEAR(*p.time, 0.02 * static_cast<double>(i + 1), 1e-9) << i;
+    EXPECT_NEAR(*p.time, 0.02 * static_cast<double>(i + 2), 1e-9) << i;
     EXPECT_EQ(p.see.has_value(), i % 3 == 0) << i;
     EXPECT_EQ(p.joints.size(), 22u);
   }
@@ -160,6 +162,8 @@ TEST(Simulation, SyncStateWaitsForSynOnlyAfterTheHandshake) {
   EXPECT_TRUE(sim.has_active_agents());
   sim.cycle();  // robot built, nothing sent yet
   EXPECT_EQ(sim.sync_state(id), SyncState::NotWaitedFor);
+  sim.cycle();  // first perception built, not sent
+  EXPECT_EQ(sim.sync_state(id), SyncState::NotWaitedFor);
   sim.cycle();  // first perception sent
   EXPECT_EQ(sim.sync_state(id), SyncState::Handshake);
   sim.receive(id, "(init (unum 1)(teamname A))");
@@ -192,7 +196,7 @@ TEST(Simulation, SameSeedGivesTheSameBytesAndAnotherSeedOtherNoise) {
   const auto a = run(11);
   const auto b = run(11);
   const auto c = run(12);
-  ASSERT_EQ(a.size(), 59u);
+  ASSERT_EQ(a.size(), 58u);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);  // beam noise and vision noise differ
 }

@@ -25,11 +25,13 @@ TEST(TcpSync, OneAgentGetsEveryPerceptionOneCycleApart) {
                                                  }});
   ScriptedAgentConfig c;
   c.behaviour = ScriptedAgentConfig::Behaviour::Wiggle;  // moving joints keep ODE busy (no auto-disable)
-  const auto r = run_tcp_agent(srv.port(), c, kCycles - 1);
+  const auto r = run_tcp_agent(srv.port(), c, kCycles - 2);
   const auto stats = srv.join();
   EXPECT_EQ(stats.cycles, kCycles);
-  ASSERT_EQ(r.perceptions.size(), kCycles - 1);  // built in cycle 1, sent from cycle 2 on
-  EXPECT_NEAR(perception_time(r.perceptions.front()), 0.02, 1e-9);
+  // The robot is built in cycle 1 and its first perception one step later (as rcssserver3d), in cycle 2;
+  // perceptions are sent from cycle 3 on.
+  ASSERT_EQ(r.perceptions.size(), kCycles - 2);
+  EXPECT_NEAR(perception_time(r.perceptions.front()), 0.04, 1e-9);
   EXPECT_TRUE(consecutive(r.perceptions));
   EXPECT_EQ(robots, 1u);
   std::cout << "[ measure ] sync, 1 TCP agent (wiggle): " << stats.cycles_per_second() << " cycles/s\n";
@@ -104,10 +106,10 @@ TEST(TcpSync, SameSeedGivesByteIdenticalPerceptionsOverTcpAndInProcess) {
   in_server.run(RunLimits{kCycles, 60.0, {}});
   // TCP.
   RunningServer srv(tcp_options(true, 77), RunLimits{kCycles, 60.0, {}});
-  const auto r = run_tcp_agent(srv.port(), c, kCycles - 1);
+  const auto r = run_tcp_agent(srv.port(), c, kCycles - 2);
   srv.join();
-  ASSERT_EQ(recorder->perceptions.size(), kCycles - 1);
-  ASSERT_EQ(r.perceptions.size(), kCycles - 1);
+  ASSERT_EQ(recorder->perceptions.size(), kCycles - 2);
+  ASSERT_EQ(r.perceptions.size(), kCycles - 2);
   std::size_t with_see = 0;
   for (std::size_t i = 0; i < r.perceptions.size(); ++i) {
     ASSERT_EQ(r.perceptions[i], recorder->perceptions[i]) << "perception " << i;
@@ -121,7 +123,7 @@ TEST(TcpSync, AnActionRepliedToPerceptionTFirstShowsAtTPlus004OverTcp) {
   TcpClient client(srv.port());
   client.send("(scene rsg/agent/nao/nao.rsg)");
   std::vector<protocol::Perception> got;
-  for (int i = 0; i < 39; ++i) {
+  for (int i = 0; i < 38; ++i) {  // 40 cycles: the first perception is built in cycle 2, sent in 3
     auto p = client.receive(3000ms);
     ASSERT_TRUE(p.has_value()) << i;
     got.push_back(protocol::parse_perception(*p));
