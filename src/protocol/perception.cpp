@@ -396,6 +396,45 @@ void PerceptionWriter::see(const See& see) {
   out_ += ')';
 }
 
+std::vector<std::string> perception_structure(const Perception& p) {
+  std::vector<std::string> out;
+  out.reserve(p.order.size());
+  std::size_t j = 0;
+  std::size_t f = 0;
+  for (const auto kind : p.order) {
+    switch (kind) {
+      case PerceptKind::Time:
+        out.emplace_back("time");
+        break;
+      case PerceptKind::GameState:
+        out.emplace_back("GS");
+        break;
+      case PerceptKind::Hear:
+        out.emplace_back("hear");
+        break;
+      case PerceptKind::Gyro:
+        out.emplace_back("GYR");
+        break;
+      case PerceptKind::Accel:
+        out.emplace_back("ACC");
+        break;
+      case PerceptKind::Joint:
+        out.push_back("HJ:" + p.joints.at(j++).name);
+        break;
+      case PerceptKind::Force:
+        out.push_back("FRP:" + p.forces.at(f++).name);
+        break;
+      case PerceptKind::See:
+        out.emplace_back("See");
+        break;
+      case PerceptKind::Unknown:
+        out.emplace_back("?");
+        break;
+    }
+  }
+  return out;
+}
+
 std::string write_perception(const Perception& p) {
   std::string out;
   out.reserve(1024 + 48 * p.joints.size());

@@ -137,6 +137,10 @@ class PerceptionWriter {
   std::string& out_;
 };
 
+// The message's structure, for comparing with real recordings: one entry per top-level item in order,
+// "time", "GS", "hear", "GYR", "ACC", "See", "?" (unknown), and "HJ:<name>" / "FRP:<name>".
+std::vector<std::string> perception_structure(const Perception& p);
+
 // Convenience: the whole Perception back to text, in its `order` (used by tests and tools). For every one of
 // the 2,030 recorded perceptions (agent_msgs.txt, rules_agent_*.txt) write_perception(parse_perception(line))
 // is the line itself, byte for byte. Unknown items are not written (only their names were kept).

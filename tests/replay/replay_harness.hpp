@@ -47,43 +47,7 @@ inline std::vector<std::pair<int, std::string>> read_trainer_commands(const std:
 }
 
 // Item kinds with the names of joints and force sensors: "time GS GYR ACC HJ:hj1 ... FRP:rf ...".
-inline std::vector<std::string> structure(const protocol::Perception& p) {
-  std::vector<std::string> out;
-  std::size_t j = 0;
-  std::size_t f = 0;
-  for (const auto kind : p.order) {
-    switch (kind) {
-      case protocol::PerceptKind::Time:
-        out.emplace_back("time");
-        break;
-      case protocol::PerceptKind::GameState:
-        out.emplace_back("GS");
-        break;
-      case protocol::PerceptKind::Hear:
-        out.emplace_back("hear");
-        break;
-      case protocol::PerceptKind::Gyro:
-        out.emplace_back("GYR");
-        break;
-      case protocol::PerceptKind::Accel:
-        out.emplace_back("ACC");
-        break;
-      case protocol::PerceptKind::Joint:
-        out.push_back("HJ:" + p.joints.at(j++).name);
-        break;
-      case protocol::PerceptKind::Force:
-        out.push_back("FRP:" + p.forces.at(f++).name);
-        break;
-      case protocol::PerceptKind::See:
-        out.emplace_back("See");
-        break;
-      case protocol::PerceptKind::Unknown:
-        out.emplace_back("?");
-        break;
-    }
-  }
-  return out;
-}
+inline std::vector<std::string> structure(const protocol::Perception& p) { return protocol::perception_structure(p); }
 
 // The structure without the FRP items (whose presence is compared separately, cycle by cycle).
 inline std::vector<std::string> structure_without_forces(const protocol::Perception& p) {

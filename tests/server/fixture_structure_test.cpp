@@ -18,44 +18,7 @@ using namespace kicklab::server;
 
 namespace {
 
-// Kinds with the names of joints and force sensors spelled out: "Time GameState Gyro Accel HJ:hj1 ...".
-std::vector<std::string> structure(const protocol::Perception& p) {
-  std::vector<std::string> out;
-  std::size_t j = 0;
-  std::size_t f = 0;
-  for (const auto kind : p.order) {
-    switch (kind) {
-      case protocol::PerceptKind::Time:
-        out.push_back("time");
-        break;
-      case protocol::PerceptKind::GameState:
-        out.push_back("GS");
-        break;
-      case protocol::PerceptKind::Hear:
-        out.push_back("hear");
-        break;
-      case protocol::PerceptKind::Gyro:
-        out.push_back("GYR");
-        break;
-      case protocol::PerceptKind::Accel:
-        out.push_back("ACC");
-        break;
-      case protocol::PerceptKind::Joint:
-        out.push_back("HJ:" + p.joints.at(j++).name);
-        break;
-      case protocol::PerceptKind::Force:
-        out.push_back("FRP:" + p.forces.at(f++).name);
-        break;
-      case protocol::PerceptKind::See:
-        out.push_back("See");
-        break;
-      case protocol::PerceptKind::Unknown:
-        out.push_back("?");
-        break;
-    }
-  }
-  return out;
-}
+std::vector<std::string> structure(const protocol::Perception& p) { return protocol::perception_structure(p); }
 
 }  // namespace
 
