@@ -66,18 +66,20 @@ void register_bench_command(CLI::App& app) {
   sim->add_flag("--json", args->json, "print one JSON object (the figures of issue 2) instead of a table");
   sim->add_flag("--quick", args->quick, "a few cycles per scenario: checks that it runs, measures nothing");
   sim->add_option("--cycles", args->cycles, "timed cycles of every scenario (instead of --seconds of each)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000000}).description("1 or more"));
   sim->add_option("--seconds", args->seconds, "wall time of each scenario's timed part, after its warm-up")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1e-3, 1e6));
   sim->add_option("--seed", args->seed, "seed of the simulations (beam and vision noise)")
       ->capture_default_str();
   sim->callback([args] {
     try {
-      set_exit_code(run_bench_sim(*args));
+      finish(run_bench_sim(*args));
+    } catch (const CLI::Error&) {
+      throw;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "kicklab bench sim: %s\n", e.what());
-      set_exit_code(1);
+      finish(1);
     }
   });
 }

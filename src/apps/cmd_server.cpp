@@ -208,16 +208,16 @@ void register_server_command(CLI::App& app) {
   cmd->add_option("--duration", args->duration,
                   "stop after this many simulated seconds and print what happened (0 = run until killed)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 1e9));
   cmd->add_flag("--no-listen", args->no_listen, "open no sockets (in-process agents only)");
   cmd->callback([args] {
     try {
-      set_exit_code(run_server(*args));
+      finish(run_server(*args));
     } catch (const CLI::Error&) {
       throw;
     } catch (const std::exception& e) {
       spdlog::error("kicklab server: {}", e.what());
-      set_exit_code(1);
+      finish(1);
     }
   });
 }

@@ -2,13 +2,6 @@
 
 namespace kicklab::apps {
 
-namespace {
-int g_exit_code = 0;  // set once by the subcommand that ran; main returns it
-}
-
-int exit_code() { return g_exit_code; }
-void set_exit_code(int code) { g_exit_code = code; }
-
 void register_server_command(CLI::App& app);  // cmd_server.cpp
 void register_bench_command(CLI::App& app);   // cmd_bench.cpp
 

@@ -5,8 +5,11 @@
 namespace kicklab::apps {
 
 void register_commands(CLI::App& app);
-// The exit code set by the subcommand that ran (0 unless it failed).
-int exit_code();
-void set_exit_code(int code);
+
+// Ends a subcommand's callback with its exit code: a non-zero code is thrown as CLI::RuntimeError, which
+// main's CLI11_PARSE turns into the process's exit code (no global state).
+inline void finish(int code) {
+  if (code != 0) throw CLI::RuntimeError(code);
+}
 
 }  // namespace kicklab::apps

@@ -8,6 +8,6 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "kicklab 0.1.0");
   kicklab::apps::register_commands(app);
-  CLI11_PARSE(app, argc, argv);
-  return kicklab::apps::exit_code();
+  CLI11_PARSE(app, argc, argv);  // a subcommand's failure arrives as CLI::RuntimeError(code)
+  return 0;
 }
