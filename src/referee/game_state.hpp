@@ -29,6 +29,8 @@ class GameState {
   double time() const { return time_; }  // game time, s
   void set_time(double t) { time_ = t < 0.0 ? 0.0 : t; }
   int half() const { return half_; }
+  // Who kicks off without a coin toss (CoinTossForKickOff false, 6.2): Left in half 1, Right in half 2.
+  protocol::Side kick_off_side() const { return half_ == 1 ? protocol::Side::Left : protocol::Side::Right; }
 
   int score(protocol::Side side) const;
   void set_score(protocol::Side side, int score);

@@ -82,7 +82,8 @@ struct Simulation::Agent {
   std::optional<std::string> say;
 
   std::string next_perception;
-  // rcssserver3d builds a robot one step before its first perception: none is built in the cycle of the scene.
+  // rcssserver3d builds a robot one step before its first perception: none is built in the cycle of the
+  // scene.
   bool built_this_cycle = false;  // built at the end of the previous cycle, sent in step 2
 };
 
@@ -93,6 +94,7 @@ Simulation::Simulation(SimulationOptions options)
   if (options_.physics) spec_.physics.mode = *options_.physics;
   if (!options_.noise) spec_.vision.noise = false;
   world_ = std::make_unique<sim::World>(spec_, options_.seed);
+  referee_ = std::make_unique<referee::Referee>(spec_);
   try {
     monitor_ = std::make_unique<sim::MonitorScene>(sim::default_monitor_scene_data(options_.data_dir));
   } catch (const std::exception& e) {
@@ -287,9 +289,11 @@ void Simulation::apply_trainer(const protocol::TrainerCommand& command) {
         } else if constexpr (std::is_same_v<T, protocol::TrainerPlayMode>) {
           if (auto m = referee::parse_play_mode(c.name)) game_.set_play_mode(*m);  // unknown names: ignored
         } else if constexpr (std::is_same_v<T, protocol::TrainerKickOff>) {
-          // None is a coin toss on rcssserver3d; measured KickOff_Left, and kicklab keeps it deterministic.
-          game_.set_play_mode(c.side == Side::Right ? referee::PlayMode::KickOffRight
-                                                    : referee::PlayMode::KickOffLeft);
+          // None is a coin toss on rcssserver3d (measured KickOff_Left in half 1); kicklab keeps it
+          // deterministic: Left kicks off the first half, Right the second (CoinTossForKickOff false).
+          const Side side = c.side == Side::None ? game_.kick_off_side() : c.side;
+          game_.set_play_mode(side == Side::Right ? referee::PlayMode::KickOffRight
+                                                  : referee::PlayMode::KickOffLeft);
         } else if constexpr (std::is_same_v<T, protocol::TrainerDropBall>) {
           // The repositioning of players and ball is the referee's (next issue); the mode change is here.
           game_.set_play_mode(referee::PlayMode::PlayOn);
@@ -565,10 +569,27 @@ void Simulation::cycle() {
   // pins it in its rules update after the step, once the scene graph (what vision and monitors show) has
   // taken the ball's sunk pose: so the pin is the cycle's last act, the step in which PlayOn arrives starts
   // from the pinned ball, and a trainer's ball command of the next cycle still overrides it.
+  // The automatic referee (goals, outs, set pieces, kick-off, drop ball) runs at the same point, in
+  // rcssserver3d's GameControlServer::Update: its mode changes show in the next cycle's perceptions.
+  referee_->update(game_, *world_, ball_touches());
   if (game_.play_mode() == referee::PlayMode::BeforeKickOff) {
     world_->set_ball_position(Eigen::Vector3d(0.0, 0.0, spec_.ball.radius));
     world_->set_ball_velocity(Eigen::Vector3d::Zero());
   }
+}
+
+std::vector<referee::BallTouch> Simulation::ball_touches() const {
+  std::vector<referee::BallTouch> touches;
+  for (const auto& e : world_->contacts()) {
+    if (e.other != sim::ContactEvent::Other::Ball) continue;
+    for (const auto& p : agents_) {
+      if (p->robot && *p->robot == e.robot && p->side != Side::None) {
+        touches.push_back(referee::BallTouch{p->side, p->unum});
+        break;
+      }
+    }
+  }
+  return touches;
 }
 
 void Simulation::build_perceptions() {

@@ -8,6 +8,8 @@
 //       at once; its reply waits in its inbox for the next cycle's step 1, exactly like a TCP reply);
 //   (3) scene/init/beam, the BeforeKickOff ball pin, World::step (20 ms), the game clock;
 //   (4) build the perceptions for every agent with a robot; a monitor frame every 2nd cycle.
+//   (5) the automatic referee (referee/referee.hpp) on the stepped ball and its touches, then the
+//       BeforeKickOff ball pin: what they change shows in the next cycle's perceptions.
 // So a reply to the perception stamped t first shows in the one stamped t + 0.04, on every path.
 // The network layer (server.hpp) only moves bytes in and out: receive(), the perception sink and the
 // monitor sink. The sync barrier is a query (sync_state) that the loop waits on.
@@ -27,6 +29,7 @@
 #include "protocol/side.hpp"
 #include "protocol/trainer.hpp"
 #include "referee/game_state.hpp"
+#include "referee/referee.hpp"
 #include "robot/model.hpp"
 #include "server/fault_log.hpp"
 #include "server/hearing.hpp"
@@ -129,6 +132,7 @@ class Simulation {
   referee::GameState& game_state() { return game_; }
   const referee::GameState& game_state() const { return game_; }
   const sim::SimSpec& spec() const { return spec_; }
+  const referee::Referee& referee() const { return *referee_; }
   FaultLog& fault_log() { return log_; }
   std::vector<AgentInfo> agents() const;
   std::optional<AgentInfo> agent(AgentId id) const;
@@ -158,6 +162,7 @@ class Simulation {
   void apply_beam(Agent& a, const protocol::BeamAction& beam);
   void remove_robot(Agent& a);
   void build_perceptions();
+  std::vector<referee::BallTouch> ball_touches() const;  // robot-ball contacts of the last step
   void build_perception(Agent& a);
   void send_monitor();
   const sim::VisionScene& vision_scene();  // built once per cycle, when the first See needs it
@@ -168,7 +173,8 @@ class Simulation {
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<sim::MonitorScene> monitor_;  // null when its data cannot be loaded
   referee::GameState game_;
-  std::mt19937_64 rng_;  // beam noise
+  std::unique_ptr<referee::Referee> referee_;  // the automatic rules, run after the step
+  std::mt19937_64 rng_;                        // beam noise
   std::array<std::unique_ptr<robot::RobotModel>, 5> models_;
   std::vector<std::unique_ptr<Agent>> agents_;  // in connection order (deterministic iteration)
   std::unordered_map<AgentId, Agent*> by_id_;

@@ -1,1 +1,1 @@
-kicklab_test(referee DEPS kicklab_referee)
+kicklab_test(referee DEPS kicklab_referee kicklab_server)
