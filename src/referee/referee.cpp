@@ -88,7 +88,9 @@ void Referee::update(GameState& game, sim::World& world, const std::vector<BallT
       break;
     case PlayMode::GoalLeft:
     case PlayMode::GoalRight:
-      if (mode_time_ + 1e-9 >= rules_.goal_pause) {
+      // Strictly more than the pause: the rules_game fixture has Goal_Left in T1's perception 81 and
+      // KickOff_Right first in perception 232, 151 cycles later.
+      if (mode_time_ > rules_.goal_pause + 1e-9) {
         place_ball(world, Eigen::Vector3d(0.0, 0.0, r));
         change(game, mode == PlayMode::GoalLeft ? PlayMode::KickOffRight : PlayMode::KickOffLeft);
         return;

@@ -91,7 +91,7 @@ TEST_F(RefereeScene, BallInTheRightGoalIsGoalLeftThenKickOffRightAfterThreeSecon
   EXPECT_LT(ball().x(), 15.0 + 3.0 * 0.02 + 0.01);  // found in the cycle it crossed
   const int pause = run_while(PlayMode::GoalLeft, 200);
   EXPECT_EQ(mode(), PlayMode::KickOffRight);
-  EXPECT_NEAR(pause * 0.02, 3.0, 0.021);
+  EXPECT_EQ(pause, 151);  // the rcssserver3d recording's goal pause (tests/replay/rules_game_test.cpp)
   run(1);
   EXPECT_NEAR(ball().x(), 0.0, 1e-3);
   EXPECT_NEAR(ball().y(), 0.0, 1e-3);
@@ -109,7 +109,7 @@ TEST_F(RefereeScene, BallInTheLeftGoalIsGoalRight) {
   ASSERT_LE(run_while(PlayMode::PlayOn, 50), 50);
   EXPECT_EQ(mode(), PlayMode::GoalRight);
   EXPECT_EQ(sim.game_state().score(Side::Right), 1);
-  EXPECT_EQ(run_while(PlayMode::GoalRight, 200), 150);
+  EXPECT_EQ(run_while(PlayMode::GoalRight, 200), 151);
   EXPECT_EQ(mode(), PlayMode::KickOffLeft);
 }
 

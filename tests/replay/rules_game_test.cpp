@@ -318,10 +318,9 @@ class RulesGameReplay : public ::testing::Test {
 Game* RulesGameReplay::game_ = nullptr;
 
 // Perception indices (T1's; T2's are 3 lower, O1's 8 lower: they joined 0.06 s and 0.16 s later).
-constexpr std::size_t kT1Goal = 81;  // Goal_Left: rcssserver3d's automatic referee (the next issue's)
+constexpr std::size_t kT1Goal = 81;  // Goal_Left from the automatic referee (referee/referee.hpp)
 constexpr std::size_t kT2Offset = 3;
 constexpr std::size_t kO1Offset = 8;
-constexpr std::size_t kO1GoalBeam = 151;    // O1's own index: its beam in Goal_Left (referee-driven)
 constexpr std::size_t kO1Repos = 401;        // (repos (unum 1)(team Right)) lifts the sleeping O1 to z = 1.0
 constexpr std::size_t kT2FirstRepeat = 396;  // T2's own index: after (kill (unum 2)(team Left)) (T1 399)
                                              // it gets its last perception (395, stamped 9.20) again
@@ -342,13 +341,15 @@ TEST_F(RulesGameReplay, EveryAgentGetsEveryPerceptionWithTheRecordedStructure) {
 }
 
 TEST_F(RulesGameReplay, GameStateMatchesUntilTheGoalAndGameTimeThroughout) {
-  // rcssserver3d's automatic referee (goal, goal pause, KickOff_Right) belongs to the next issue: play mode
-  // and score are compared up to the goal and again from the trainer's PlayOn (T1 269) for the mode.
+  // The automatic referee (referee/referee.hpp) reproduces the goal, the 3 s goal pause and KickOff_Right:
+  // play mode and score match before the goal and over the whole game.
   for (const auto& [name, run, offset] :
        {std::tuple{"T1", &game_->t1, std::size_t{0}}, std::tuple{"T2", &game_->t2, kT2Offset},
         std::tuple{"O1", &game_->o1, kO1Offset}}) {
     const Diff before = compare(*run, 0, kT1Goal - offset);
     EXPECT_EQ(before.gs, 0u) << name << list(before.gs_at);
+    const Diff whole = compare(*run, 0, 10000);
+    EXPECT_EQ(whole.gs, 0u) << name << list(whole.gs_at);
     const std::size_t end = std::min(run->ours.size(), run->theirs.size());
     const std::size_t last = name == std::string("T2") ? kT2FirstRepeat : end;
     for (std::size_t k = 0; k < std::min(end, last); ++k) {
@@ -387,9 +388,10 @@ TEST_F(RulesGameReplay, SeeListsTheSamePlayersAndObjectsUntilTheGoal) {
               << d.landmark.text() << "; over the whole game " << all.see_names << list(all.see_names_at)
               << ", landmark distance " << all.landmark.text() << "\n";
     EXPECT_EQ(d.see_names, 0u) << name << list(d.see_names_at);
+    EXPECT_EQ(all.see_names, 0u) << name << list(all.see_names_at);
     EXPECT_LE(d.landmark.value, 0.1) << name;  // rcssserver3d's vision noise
-    // O1's beam during Goal_Left (its perception 151, to (1.03, 1.00)) is not compared: without the
-    // automatic referee kicklab is still in PlayOn there and ignores the beam, as rcssserver3d would.
+    // O1's beam during Goal_Left (its perception 151, to (1.03, 1.00)) is honoured, as by rcssserver3d:
+    // the whole game's name sets match too.
   }
 }
 
@@ -406,12 +408,12 @@ TEST_F(RulesGameReplay, AKilledAgentGetsItsLastPerceptionAgainAndAgain) {
 
 // T1 and T2 never send a hinge command; in rcssserver3d they keep FRP rf/lf in every perception for 11 s
 // although they are auto-disabled (T2 until its kill, O1 until its Goal_Left beam lifted it), and so does
-// kicklab. O1 is compared up to that beam: rcssserver3d's automatic referee put the game in Goal_Left there
-// and honoured the beam; without the referee (the next issue) kicklab is still in PlayOn and ignores it.
+// kicklab. The automatic referee puts the game in Goal_Left as rcssserver3d did, so O1's beam there is
+// honoured and O1 is compared over the whole game too.
 TEST_F(RulesGameReplay, FootForcesOnTheSameCyclesForEveryAgent) {
   for (const auto& [name, run] :
        {std::pair{"T1", &game_->t1}, std::pair{"T2", &game_->t2}, std::pair{"O1", &game_->o1}}) {
-    const Diff d = compare(*run, 0, name == std::string("O1") ? kO1GoalBeam : 10000);
+    const Diff d = compare(*run, 0, 10000);
     EXPECT_GT(d.compared, 140u) << name;
     EXPECT_EQ(d.frp_presence, 0u) << name << " first at" << list(d.frp_at);
   }
