@@ -138,6 +138,10 @@ TEST_F(RefereeScene, OutOverTheSideLineIsAKickInForTheOtherTeamHeldUntilTouched)
   EXPECT_GT(ball().x(), 4.0);
   EXPECT_LT(ball().x(), 4.2);
   const Eigen::Vector3d spot = ball();
+  // A touch inside the 1 s pause does not start play.
+  ASSERT_TRUE(touch(Side::Right));
+  run(1);
+  EXPECT_EQ(mode(), PlayMode::KickInRight);
   // After the 1 s pause the ball is held: a kick moves it for one step only.
   run(55);
   ball_to(spot.x(), spot.y(), kR, -3.0, 0.0, 0.0);
