@@ -81,10 +81,10 @@ struct Simulation::Agent {
   HearingCapacity hearing;
   std::optional<std::string> say;
 
-  std::string next_perception;
+  std::string next_perception;  // built at the end of the previous cycle, sent in step 2
   // rcssserver3d builds a robot one step before its first perception: none is built in the cycle of the
   // scene.
-  bool built_this_cycle = false;  // built at the end of the previous cycle, sent in step 2
+  bool built_this_cycle = false;
 };
 
 Simulation::Simulation(SimulationOptions options)
