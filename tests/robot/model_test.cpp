@@ -1,5 +1,6 @@
 // The Nao models of data/robots/ against ../shared/spec/rcssserver3d.md sections 3.1-3.4 and the real
 // message order of ../shared/fixtures/rcssserver3d-physics/types.txt, and the loader's errors.
+#include "temp_file.hpp"
 #include "robot/model.hpp"
 
 #include <gtest/gtest.h>
@@ -264,18 +265,7 @@ TEST(NaoModel, Type4FootAndToe) {
   }
 }
 
-class TempToml {
- public:
-  TempToml(const std::string& name, const std::string& text)
-      : path_(std::filesystem::path(::testing::TempDir()) / name) {
-    std::ofstream(path_) << text;
-  }
-  ~TempToml() { std::filesystem::remove(path_); }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+using TempToml = kicklab::testing::TempFile;
 
 std::string model_error(const std::string& name, const std::string& text) {
   const TempToml file(name, text);

@@ -1,5 +1,6 @@
 // data/sim/rcssserver3d.toml against the numbers of ../shared/spec/rcssserver3d.md (sections 2.4, 3-5),
 // and the loader's errors. Pair mixing is tested with the contact code; here only per-collider values.
+#include "temp_file.hpp"
 #include "sim/spec.hpp"
 
 #include <gtest/gtest.h>
@@ -13,18 +14,7 @@
 namespace kicklab::sim {
 namespace {
 
-class TempToml {
- public:
-  TempToml(const std::string& name, const std::string& text)
-      : path_(std::filesystem::path(::testing::TempDir()) / name) {
-    std::ofstream(path_) << text;
-  }
-  ~TempToml() { std::filesystem::remove(path_); }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+using TempToml = kicklab::testing::TempFile;
 
 // The message of the SpecError that loading `text` throws (empty if it loads).
 std::string load_error(const std::string& name, const std::string& text) {
