@@ -1,0 +1,161 @@
+#include "match/builtin_team.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "referee/rules.hpp"
+#include "referee/team_composition.hpp"
+#include "robot/toml_reader.hpp"
+
+namespace kicklab::match {
+
+namespace {
+
+constexpr int kPlayersPerTeam = 11;
+constexpr int kRobotTypes = 5;
+// The own half in the team frame, as the beam effector clamps it (rcssserver3d.md 2.5, 5: 30 x 20 field).
+constexpr double kHalfLength = 15.0;
+constexpr double kHalfWidth = 10.0;
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+}  // namespace
+
+const PlayerSlot& TeamFormation::slot(int unum) const {
+  for (const auto& p : players) {
+    if (p.unum == unum) return p;
+  }
+  throw TeamError(fmt::format("team '{}': no player number {} (1..{})", strategy, unum, players.size()));
+}
+
+std::filesystem::path teams_dir(const std::filesystem::path& data_dir) {
+  const std::filesystem::path dir = data_dir.empty() ? std::filesystem::path(KICKLAB_DATA_DIR) : data_dir;
+  return dir / "teams";
+}
+
+std::vector<std::string> known_strategies(const std::filesystem::path& data_dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(teams_dir(data_dir), ec)) {
+    if (e.path().extension() == ".toml") out.push_back(e.path().stem().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TeamFormation load_team(std::string_view strategy, const std::filesystem::path& data_dir) {
+  const auto known = known_strategies(data_dir);
+  if (std::find(known.begin(), known.end(), strategy) == known.end()) {
+    throw TeamError(fmt::format("unknown team strategy '{}' (known: {}; files in {})", strategy,
+                                known.empty() ? "none" : join(known), teams_dir(data_dir).string()));
+  }
+  return load_team_file(teams_dir(data_dir) / (std::string(strategy) + ".toml"));
+}
+
+TeamFormation load_team_file(const std::filesystem::path& file) {
+  TeamFormation team;
+  team.strategy = file.stem().string();
+  try {
+    const toml::table root = robot::parse_toml_file(file);
+    robot::TomlReader r(root, file.string());
+    std::string behaviour;
+    r.require("behaviour", behaviour);
+    if (behaviour == "stand") {
+      team.behaviour = server::ScriptedAgentConfig::Behaviour::Stand;
+    } else if (behaviour == "wiggle") {
+      team.behaviour = server::ScriptedAgentConfig::Behaviour::Wiggle;
+    } else {
+      r.fail("behaviour", fmt::format("'{}' is not stand or wiggle", behaviour));
+    }
+    if (!r.has("player")) r.fail("player", "missing: 11 [[player]] tables");
+    const referee::RefereeRules limits;
+    std::vector<int> types;
+    r.tables("player", [&](robot::TomlReader& p, std::size_t i) {
+      PlayerSlot s;
+      Eigen::Vector3d beam = Eigen::Vector3d::Zero();
+      p.require("unum", s.unum);
+      p.require("type", s.robot_type);
+      p.require("beam", beam);
+      if (s.unum < 1 || s.unum > kPlayersPerTeam) p.fail("unum", fmt::format("{} is not 1..11", s.unum));
+      for (const auto& other : team.players) {
+        if (other.unum == s.unum) p.fail("unum", fmt::format("{} appears twice", s.unum));
+      }
+      if (s.robot_type < 0 || s.robot_type >= kRobotTypes)
+        p.fail("type", fmt::format("{} is not a Nao type 0..4", s.robot_type));
+      if (const auto why = referee::robot_type_refusal(types, s.robot_type, limits))
+        p.fail("type", fmt::format("type {} breaks rcssserver3d's team limits: {}", s.robot_type, *why));
+      if (!(beam.x() <= 0.0 && beam.x() >= -kHalfLength && std::abs(beam.y()) <= kHalfWidth))
+        p.fail("beam", fmt::format("({}, {}) is not in the own half (x in [-15, 0], |y| <= 10)", beam.x(),
+                                   beam.y()));
+      s.beam_x = beam.x();
+      s.beam_y = beam.y();
+      s.beam_rot_deg = beam.z();
+      types.push_back(s.robot_type);
+      team.players.push_back(s);
+      (void)i;
+    });
+    r.finish();
+    if (team.players.size() != kPlayersPerTeam)
+      r.fail("player", fmt::format("{} players, a team has 11", team.players.size()));
+  } catch (const robot::TomlError& e) {
+    throw TeamError(e.what());
+  }
+  std::sort(team.players.begin(), team.players.end(),
+            [](const PlayerSlot& a, const PlayerSlot& b) { return a.unum < b.unum; });
+  return team;
+}
+
+BuiltinPlayerConfig player_config(const TeamFormation& team, int unum, std::string team_name) {
+  BuiltinPlayerConfig c;
+  c.behaviour = team.behaviour;
+  c.team = std::move(team_name);
+  c.slot = team.slot(unum);
+  return c;
+}
+
+BuiltinPlayer::BuiltinPlayer(const BuiltinPlayerConfig& config) {
+  server::ScriptedAgentConfig s;
+  s.behaviour = config.behaviour;
+  s.robot_type = config.slot.robot_type;
+  s.team = config.team;
+  s.unum = config.slot.unum;
+  s.beam_x = config.slot.beam_x;
+  s.beam_y = config.slot.beam_y;
+  s.beam_rot_deg = config.slot.beam_rot_deg;
+  scripted_ = server::with_effectors(std::move(s));
+}
+
+std::string BuiltinPlayer::connect() { return server::scripted_scene(scripted_); }
+
+std::string BuiltinPlayer::act(std::string_view perception) {
+  const std::size_t i = perceptions_++;
+  if (i == 0) return server::scripted_reply(scripted_, 0);  // init
+  const std::string_view mode = perceived_play_mode(perception);
+  const bool beamable = mode == "BeforeKickOff" || mode == "Goal_Left" || mode == "Goal_Right";
+  const bool beam = i == 1 || (beamable && mode != last_mode_);
+  last_mode_ = mode;
+  // The scripted joint message for this cycle (its sine phase counts perceptions as the scripted agent's).
+  std::string out = server::scripted_reply(scripted_, i + 1);
+  if (beam) {
+    out.insert(0, fmt::format("(beam {:.2f} {:.2f} {:.2f})", scripted_.beam_x, scripted_.beam_y,
+                              scripted_.beam_rot_deg));
+  }
+  return out;
+}
+
+std::string_view perceived_play_mode(std::string_view perception) {
+  const std::size_t at = perception.find("(pm ");
+  if (at == std::string_view::npos) return {};
+  const std::size_t begin = at + 4;
+  const std::size_t end = perception.find(')', begin);
+  if (end == std::string_view::npos) return {};
+  return perception.substr(begin, end - begin);
+}
+
+}  // namespace kicklab::match

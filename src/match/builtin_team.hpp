@@ -1,0 +1,79 @@
+#pragma once
+// kicklab's built-in teams: named strategies of kicklab's own agent. Until the agent issues add real play,
+// a strategy is a formation and a joint behaviour from data/teams/<strategy>.toml:
+//   stand:  each player beams to its spot, then holds every joint at 0 rad/s;
+//   wiggle: the same spots, every joint driven with the scripted sine (server/scripted_agent.hpp).
+// A player is an InProcessAgent: it speaks only the agent protocol, so the same object plays in-process
+// (play_match) and over TCP (`kicklab player`).
+#include <cstddef>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "server/inprocess_agent.hpp"
+#include "server/scripted_agent.hpp"
+
+namespace kicklab::match {
+
+// One player of a formation: where it beams (team frame, as the beam effector takes it) and its robot.
+struct PlayerSlot {
+  int unum = 0;
+  int robot_type = 0;
+  double beam_x = 0.0;
+  double beam_y = 0.0;
+  double beam_rot_deg = 0.0;
+};
+
+struct TeamFormation {
+  std::string strategy;  // the file's stem
+  server::ScriptedAgentConfig::Behaviour behaviour = server::ScriptedAgentConfig::Behaviour::Stand;
+  std::vector<PlayerSlot> players;  // in unum order, 1..11
+  const PlayerSlot& slot(int unum) const;  // throws TeamError for an unum not in the file
+};
+
+// A team file or strategy name is wrong: names the file and key, or lists the known strategies.
+class TeamError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The folder of team files: data_dir/teams (KICKLAB_DATA_DIR when data_dir is empty).
+std::filesystem::path teams_dir(const std::filesystem::path& data_dir = {});
+// The strategies with a file in teams_dir, sorted.
+std::vector<std::string> known_strategies(const std::filesystem::path& data_dir = {});
+// Loads data/teams/<strategy>.toml strictly (unknown key: error naming file and key). Checks every unum
+// 1..11 once, types 0..4 within rcssserver3d's team limits (3.4), beams inside the own half. An unknown
+// strategy is an error listing the known ones.
+TeamFormation load_team(std::string_view strategy, const std::filesystem::path& data_dir = {});
+TeamFormation load_team_file(const std::filesystem::path& file);
+
+struct BuiltinPlayerConfig {
+  server::ScriptedAgentConfig::Behaviour behaviour = server::ScriptedAgentConfig::Behaviour::Stand;
+  std::string team;  // team name sent in init
+  PlayerSlot slot;
+};
+
+BuiltinPlayerConfig player_config(const TeamFormation& team, int unum, std::string team_name);
+
+// One built-in player: scene, then init on the first perception, then every cycle the joint velocities of
+// its behaviour and (syn). It beams to its spot on the second perception and again each time the play mode
+// turns into one where beaming is allowed (BeforeKickOff of the second half, Goal_Left/Right), as a real
+// team does for the next kick-off.
+class BuiltinPlayer : public server::InProcessAgent {
+ public:
+  explicit BuiltinPlayer(const BuiltinPlayerConfig& config);
+  std::string connect() override;
+  std::string act(std::string_view perception) override;
+
+ private:
+  server::ScriptedAgentConfig scripted_;
+  std::size_t perceptions_ = 0;
+  std::string last_mode_;
+};
+
+// The play mode named in a perception's GS item ("" when absent).
+std::string_view perceived_play_mode(std::string_view perception);
+
+}  // namespace kicklab::match
