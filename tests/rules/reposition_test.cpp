@@ -1,0 +1,290 @@
+// rcssserver3d's player moves around restarts (referee/reposition.hpp; rcssserver3d.md 6.3-6.5, 6.7).
+// The unit tests stand real robots in a Simulation (PlayOn, where the referee moves nobody), call the
+// Repositioner directly and measure where the robots' torsos went.
+#include "referee/reposition.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "referee/rules.hpp"
+#include "scene.hpp"
+
+namespace kicklab::rules_test {
+namespace {
+
+using referee::Player;
+using referee::Repositioner;
+
+constexpr double kTol = 1e-6;  // a move is a rigid translation: positions are exact up to rounding
+
+const referee::RefereeRules kRules{};  // rcssserver3d's defaults
+const double kR = kRules.agent_radius;
+
+std::vector<Player> players_of(Scene& s) {
+  std::vector<Player> out;
+  for (const auto& a : s.sim().agents()) {
+    if (!a.robot) continue;
+    out.push_back({a.side, a.unum, *a.robot, a.robot_type});
+  }
+  return out;
+}
+
+// A scene in PlayOn with the players put where asked (trainer moves), standing still.
+struct Placed {
+  Side side;
+  int unum;
+  double x;
+  double y;
+};
+
+std::unique_ptr<Scene> scene_with(const std::vector<Placed>& placed, const Eigen::Vector2d& ball) {
+  std::vector<ScenePlayer> players;
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    // Beams far apart on each team's own side; the trainer moves them afterwards.
+    ScenePlayer p;
+    p.side = placed[i].side;
+    p.unum = placed[i].unum;
+    p.beam_x = -14.0 + 1.2 * static_cast<double>(i);
+    p.beam_y = -9.0;
+    players.push_back(p);
+  }
+  auto s = std::make_unique<Scene>(players);
+  s->play_mode(PlayMode::PlayOn);
+  s->run_cycles(1);
+  for (const auto& p : placed) s->move(p.side, p.unum, p.x, p.y);
+  s->ball(ball.x(), ball.y());
+  s->run_cycles(3);
+  return s;
+}
+
+Eigen::Vector2d xy(Scene& s, Side side, int unum) { return s.torso(side, unum).head<2>(); }
+
+// No two players closer than two bounding circles.
+void expect_apart(Scene& s) {
+  const auto ps = players_of(s);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    for (std::size_t j = i + 1; j < ps.size(); ++j) {
+      const double d = (s.torso(ps[i].side, ps[i].unum) - s.torso(ps[j].side, ps[j].unum)).head<2>().norm();
+      EXPECT_GE(d, 2.0 * kR - kTol) << team_word(ps[i].side) << ps[i].unum << " and " << team_word(ps[j].side)
+                                    << ps[j].unum;
+    }
+  }
+}
+
+TEST(Reposition, KickOffSendsTheOtherTeamToItsHalfAndOutOfTheCentreCircle) {
+  auto s = scene_with({{Side::Left, 1, -5.0, 0.0},
+                       {Side::Right, 2, -1.0, 2.0},  // in the kicking team's half
+                       {Side::Right, 3, 1.5, -0.5},  // own half, but in the centre circle
+                       {Side::Right, 4, 6.0, 3.0}},  // where it belongs
+                      {0.0, 0.0});
+  const double z_before = s->torso(Side::Right, 2).z();
+  Repositioner rep(s->sim().spec(), kRules, 1);
+  EXPECT_EQ(rep.clear_for_kick_off(s->sim().world(), players_of(*s), Side::Left), 2);
+  EXPECT_NEAR(xy(*s, Side::Right, 2).x(), kRules.kick_off_clear_x, kTol);
+  EXPECT_NEAR(xy(*s, Side::Right, 2).y(), 2.0, 0.02);         // y kept
+  EXPECT_NEAR(s->torso(Side::Right, 2).z(), z_before, kTol);  // torso height kept
+  EXPECT_NEAR(xy(*s, Side::Right, 3).x(), kRules.kick_off_clear_x, kTol);
+  EXPECT_GE(xy(*s, Side::Right, 3).norm() - kR, kRules.centre_circle_radius);
+  EXPECT_NEAR(xy(*s, Side::Right, 4).x(), 6.0, 0.02);
+  EXPECT_NEAR(xy(*s, Side::Left, 1).x(), -5.0, 0.02);
+  // Cleared players are not moved again in the next cycle.
+  EXPECT_EQ(rep.clear_for_kick_off(s->sim().world(), players_of(*s), Side::Left), 0);
+}
+
+TEST(Reposition, KickOffLetsTheKickingTeamStayCompletelyInsideTheCentreCircle) {
+  auto s = scene_with({{Side::Left, 1, 0.6, 0.3},   // opponents' side, but wholly inside the circle
+                       {Side::Left, 2, 1.5, 0.8},   // opponents' side, circle pokes out of the centre circle
+                       {Side::Left, 3, 4.0, -3.0},  // opponents' half
+                       {Side::Right, 4, 8.0, 0.0}},
+                      {0.0, 0.0});
+  Repositioner rep(s->sim().spec(), kRules, 1);
+  EXPECT_EQ(rep.clear_for_kick_off(s->sim().world(), players_of(*s), Side::Left), 2);
+  EXPECT_NEAR(xy(*s, Side::Left, 1).x(), 0.6, 0.02);
+  EXPECT_NEAR(xy(*s, Side::Left, 2).x(), -kRules.kick_off_clear_x, kTol);
+  EXPECT_NEAR(xy(*s, Side::Left, 3).x(), -kRules.kick_off_clear_x, kTol);
+  EXPECT_NEAR(xy(*s, Side::Left, 3).y(), -3.0, 0.02);
+}
+
+TEST(Reposition, BeforeKickOffKeepsBothTeamsInTheirHalvesUnlessAnyPositionIsAllowed) {
+  const std::vector<Placed> placed{
+      {Side::Left, 1, 0.2, 1.0}, {Side::Right, 2, -0.3, -1.0}, {Side::Right, 3, 0.3, 4.0}};
+  {
+    auto s = scene_with(placed, {0.0, 0.0});
+    Repositioner rep(s->sim().spec(), kRules, 1);
+    EXPECT_EQ(rep.keep_in_own_half(s->sim().world(), players_of(*s)), 3);  // R3's circle reaches over x = 0
+    EXPECT_NEAR(xy(*s, Side::Left, 1).x(), -kRules.kick_off_clear_x, kTol);
+    EXPECT_NEAR(xy(*s, Side::Right, 2).x(), kRules.kick_off_clear_x, kTol);
+    EXPECT_NEAR(xy(*s, Side::Right, 3).x(), kRules.kick_off_clear_x, kTol);
+    EXPECT_EQ(rep.keep_in_own_half(s->sim().world(), players_of(*s)), 0);
+  }
+  {
+    auto s = scene_with(placed, {0.0, 0.0});
+    referee::RefereeRules any = kRules;
+    any.start_any_field_position = true;
+    Repositioner rep(s->sim().spec(), any, 1);
+    EXPECT_EQ(rep.keep_in_own_half(s->sim().world(), players_of(*s)), 0);
+    EXPECT_NEAR(xy(*s, Side::Left, 1).x(), 0.2, 0.02);
+  }
+}
+
+TEST(Reposition, KickInClearsOpponentsFromTheSpotButNotTheTakersTeam) {
+  const Eigen::Vector2d spot(3.0, 10.0 - 0.042);
+  auto s = scene_with({{Side::Left, 1, 2.5, 9.3},    // the taker's teammate, near the spot
+                       {Side::Right, 2, 3.5, 8.8},   // 1.27 m from the spot
+                       {Side::Right, 3, 1.8, 8.5},   // 1.9 m
+                       {Side::Right, 4, 7.0, 8.0}},  // 4.5 m: stays
+                      spot);
+  Repositioner rep(s->sim().spec(), kRules, 1);
+  EXPECT_EQ(rep.clear_opponents(s->sim().world(), players_of(*s), Side::Left,
+                                Eigen::Vector3d(spot.x(), spot.y(), 0.042), false),
+            2);
+  for (int unum : {2, 3}) {
+    const Eigen::Vector2d p = xy(*s, Side::Right, unum);
+    EXPECT_GE((p - spot).norm() - kR, kRules.free_kick_distance - kTol) << unum;
+    EXPECT_GT(p.x(), spot.x());  // towards the right team's own goal
+    EXPECT_LE(std::abs(p.y()), 10.0);
+  }
+  EXPECT_NEAR(xy(*s, Side::Left, 1).x(), 2.5, 0.02);
+  EXPECT_NEAR(xy(*s, Side::Right, 4).x(), 7.0, 0.02);
+  expect_apart(*s);
+}
+
+TEST(Reposition, GoalKickClearsThePenaltyAreaOfOpponents) {
+  const Eigen::Vector2d spot(-14.0, 0.0);
+  auto s = scene_with({{Side::Left, 1, -14.6, 1.2},
+                       {Side::Right, 2, -14.3, 2.0},   // inside the left penalty area
+                       {Side::Right, 3, -13.4, -1.0},  // inside
+                       {Side::Right, 4, -12.9, -3.2},  // outside, but its circle overlaps the area's corner
+                       {Side::Right, 5, -11.5, 0.0}},  // 2.5 m from the spot, clear of the area: stays
+                      spot);
+  Repositioner rep(s->sim().spec(), kRules, 1);
+  EXPECT_EQ(rep.clear_opponents(s->sim().world(), players_of(*s), Side::Left,
+                                Eigen::Vector3d(spot.x(), spot.y(), 0.042), true),
+            3);
+  const double area_edge = -15.0 + 1.8;
+  for (int unum : {2, 3, 4}) {
+    const Eigen::Vector2d p = xy(*s, Side::Right, unum);
+    const bool clear = p.x() - kR >= area_edge - kTol || std::abs(p.y()) - kR >= 3.0 - kTol;
+    EXPECT_TRUE(clear) << unum << " at " << p.transpose();
+  }
+  EXPECT_NEAR(xy(*s, Side::Right, 5).x(), -11.5, 0.02);
+  EXPECT_NEAR(xy(*s, Side::Left, 1).x(), -14.6, 0.02);
+  expect_apart(*s);
+}
+
+TEST(Reposition, RepelPushesTheTakersTeammatesOffTheBallAndKeepsThemOnTheField) {
+  const Eigen::Vector2d spot(3.0, 10.0 - 0.042);
+  auto s = scene_with({{Side::Left, 1, 3.25, 9.85},  // 0.27 m from the spot
+                       {Side::Left, 2, 2.75, 10.3},  // off the field, 0.42 m from the spot
+                       {Side::Right, 3, 5.0, 9.0}},
+                      spot);
+  Repositioner rep(s->sim().spec(), kRules, 1);
+  EXPECT_EQ(rep.repel_for_kick(s->sim().world(), players_of(*s), Side::Left,
+                               Eigen::Vector3d(spot.x(), spot.y(), 0.042)),
+            2);
+  for (int unum : {1, 2}) {
+    const Eigen::Vector2d p = xy(*s, Side::Left, unum);
+    EXPECT_GE((p - spot).norm(), kRules.kick_repel_dist - kTol) << unum;
+    EXPECT_LE(std::abs(p.y()), 10.0) << unum;
+  }
+  // L1 goes straight out along its own direction from the ball.
+  const Eigen::Vector2d dir = (Eigen::Vector2d(3.25, 9.85) - spot).normalized();
+  const Eigen::Vector2d p1 = xy(*s, Side::Left, 1);
+  EXPECT_NEAR((p1 - spot).normalized().dot(dir), 1.0, 0.01);
+  EXPECT_NEAR(xy(*s, Side::Right, 3).x(), 5.0, 0.02);
+  expect_apart(*s);
+}
+
+TEST(Reposition, DropBallMovesBothTeamsBackAndAlongTheGoalLineWhenBehindIt) {
+  {
+    const Eigen::Vector2d ball(5.0, 0.0);
+    auto s =
+        scene_with({{Side::Left, 1, 5.6, 0.6}, {Side::Right, 2, 4.2, -0.8}, {Side::Left, 3, 9.0, 0.0}}, ball);
+    Repositioner rep(s->sim().spec(), kRules, 1);
+    EXPECT_EQ(
+        rep.clear_for_drop_ball(s->sim().world(), players_of(*s), Eigen::Vector3d(ball.x(), ball.y(), 0.042)),
+        2);
+    EXPECT_NEAR(xy(*s, Side::Left, 1).x(), ball.x() - kRules.drop_ball_move_dist, kTol);
+    EXPECT_NEAR(xy(*s, Side::Right, 2).x(), ball.x() + kRules.drop_ball_move_dist, kTol);
+    EXPECT_NEAR(xy(*s, Side::Left, 3).x(), 9.0, 0.02);
+  }
+  {
+    // Right team near its own goal line: x + 2.5 would be behind it, so it goes 2.5 m from the ball in y.
+    const Eigen::Vector2d ball(13.5, 5.0);
+    auto s = scene_with({{Side::Right, 1, 14.2, 5.5}, {Side::Left, 2, 12.5, 4.0}}, ball);
+    Repositioner rep(s->sim().spec(), kRules, 1);
+    EXPECT_EQ(
+        rep.clear_for_drop_ball(s->sim().world(), players_of(*s), Eigen::Vector3d(ball.x(), ball.y(), 0.042)),
+        2);
+    const Eigen::Vector2d r1 = xy(*s, Side::Right, 1);
+    EXPECT_NEAR(r1.x(), 14.2, 0.02);
+    EXPECT_NEAR(r1.y(), ball.y() - kRules.drop_ball_move_dist, kTol);
+    for (const Eigen::Vector2d& p : {r1, xy(*s, Side::Left, 2)}) {
+      EXPECT_GE((p - ball).norm() - kR, kRules.drop_ball_clear_radius - kTol);
+      EXPECT_LE(std::abs(p.x()), 15.0);
+    }
+  }
+}
+
+TEST(Reposition, PassModeKeepsOpponentsOneMetreFromTheBall) {
+  const Eigen::Vector2d ball(2.0, 1.0);
+  auto s =
+      scene_with({{Side::Left, 1, 1.4, 1.0}, {Side::Right, 2, 2.5, 1.2}, {Side::Right, 3, 4.0, 1.0}}, ball);
+  Repositioner rep(s->sim().spec(), kRules, 1);
+  EXPECT_EQ(rep.keep_opponents_away(s->sim().world(), players_of(*s), Side::Left,
+                                    Eigen::Vector3d(ball.x(), ball.y(), 0.042)),
+            1);
+  EXPECT_NEAR((xy(*s, Side::Right, 2) - ball).norm(), kRules.pass_mode_min_opp_ball_dist, 0.01);
+  EXPECT_NEAR(xy(*s, Side::Left, 1).x(), 1.4, 0.02);  // the passer's team is not pushed
+  EXPECT_NEAR(xy(*s, Side::Right, 3).x(), 4.0, 0.02);
+}
+
+// Six right players in the left half on one line, and one already standing where the first would go: the
+// safe reposition spreads them so that no two circles overlap, all in the right half out of the circle.
+std::vector<Placed> crowd() {
+  return {{Side::Left, 1, -6.0, 5.0},  {Side::Right, 2, -1.0, 0.0}, {Side::Right, 3, -2.0, 0.0},
+          {Side::Right, 4, -3.0, 0.0}, {Side::Right, 5, -4.0, 0.0}, {Side::Right, 6, -5.0, 0.0},
+          {Side::Right, 7, -6.0, 0.0}, {Side::Right, 8, 2.5, 0.0}};
+}
+
+TEST(Reposition, SafeRepositionNeverPutsPlayersOntoOneAnother) {
+  auto s = scene_with(crowd(), {0.0, 0.0});
+  Repositioner rep(s->sim().spec(), kRules, 3);
+  EXPECT_EQ(rep.clear_for_kick_off(s->sim().world(), players_of(*s), Side::Left), 6);
+  for (int unum = 2; unum <= 7; ++unum) {
+    const Eigen::Vector2d p = xy(*s, Side::Right, unum);
+    EXPECT_GE(p.x() - kR, 0.0) << unum;
+    EXPECT_GE(p.norm() - kR, kRules.centre_circle_radius) << unum;
+    EXPECT_LE(std::abs(p.x()), 15.0);
+    EXPECT_LE(std::abs(p.y()), 10.0);
+  }
+  expect_apart(*s);
+  EXPECT_EQ(rep.clear_for_kick_off(s->sim().world(), players_of(*s), Side::Left), 0);
+}
+
+TEST(Reposition, SameSeedSamePlacesOtherSeedOtherPlaces) {
+  auto place = [](std::uint64_t seed) {
+    auto s = scene_with(crowd(), {0.0, 0.0});
+    Repositioner rep(s->sim().spec(), kRules, seed);
+    rep.clear_for_kick_off(s->sim().world(), players_of(*s), Side::Left);
+    std::vector<Eigen::Vector2d> out;
+    for (int unum = 2; unum <= 7; ++unum) out.push_back(xy(*s, Side::Right, unum));
+    return out;
+  };
+  const auto a = place(11);
+  const auto b = place(11);
+  const auto c = place(12);
+  double same = 0.0;
+  double other = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    same = std::max(same, (a[i] - b[i]).norm());
+    other = std::max(other, (a[i] - c[i]).norm());
+  }
+  EXPECT_EQ(same, 0.0);
+  EXPECT_GT(other, 0.01);  // the crowd needs sampled spots, and they follow the seed
+}
+
+}  // namespace
+}  // namespace kicklab::rules_test
