@@ -39,16 +39,21 @@ struct Placed {
   double y;
 };
 
+// A standing player of robot type 0 that beams to (beam_x, beam_y) on its own side.
+ScenePlayer standing(Side side, int unum, double beam_x, double beam_y) {
+  ScenePlayer p;
+  p.side = side;
+  p.unum = unum;
+  p.beam_x = beam_x;
+  p.beam_y = beam_y;
+  return p;
+}
+
 std::unique_ptr<Scene> scene_with(const std::vector<Placed>& placed, const Eigen::Vector2d& ball) {
   std::vector<ScenePlayer> players;
   for (std::size_t i = 0; i < placed.size(); ++i) {
     // Beams far apart on each team's own side; the trainer moves them afterwards.
-    ScenePlayer p;
-    p.side = placed[i].side;
-    p.unum = placed[i].unum;
-    p.beam_x = -14.0 + 1.2 * static_cast<double>(i);
-    p.beam_y = -9.0;
-    players.push_back(p);
+    players.push_back(standing(placed[i].side, placed[i].unum, -14.0 + 1.2 * static_cast<double>(i), -9.0));
   }
   auto s = std::make_unique<Scene>(players);
   s->play_mode(PlayMode::PlayOn);
@@ -284,6 +289,114 @@ TEST(Reposition, SameSeedSamePlacesOtherSeedOtherPlaces) {
   }
   EXPECT_EQ(same, 0.0);
   EXPECT_GT(other, 0.01);  // the crowd needs sampled spots, and they follow the seed
+}
+
+// --- End to end: the Referee moves the players, driven only by trainer commands.
+
+// A scene in PlayOn (where nobody is moved) with the players put where asked.
+std::unique_ptr<Scene> game_with(const std::vector<Placed>& placed, const Eigen::Vector2d& ball) {
+  auto s = scene_with(placed, ball);
+  for (const auto& p : placed) {
+    EXPECT_NEAR(xy(*s, p.side, p.unum).x(), p.x, 0.05) << "PlayOn moved " << team_word(p.side) << p.unum;
+  }
+  return s;
+}
+
+// Robots put by the referee keep standing where they were put (within a robot's sway).
+constexpr double kSway = 0.05;
+
+TEST(RepositionGame, BeforeKickOffSendsAPlayerBackToItsHalf) {
+  Scene s({standing(Side::Left, 1, -5.0, 0.0), standing(Side::Right, 2, -5.0, 0.0)});
+  s.move(Side::Left, 1, 1.0, 3.0);  // the left player walks into the right half
+  s.run_cycles(4);
+  ASSERT_EQ(s.mode(), PlayMode::BeforeKickOff);
+  EXPECT_NEAR(s.torso(Side::Left, 1).x(), -kRules.kick_off_clear_x, kSway);
+  EXPECT_NEAR(s.torso(Side::Left, 1).y(), 3.0, kSway);
+  EXPECT_GT(s.torso(Side::Left, 1).z(), 0.3);
+}
+
+TEST(RepositionGame, KickOffClearsTheOtherTeamFromTheKickersHalfAndTheCircle) {
+  auto s = game_with({{Side::Left, 1, -5.0, 0.0}, {Side::Right, 2, -1.0, 2.0}, {Side::Right, 3, 1.2, -0.6}},
+                     {0.0, 0.0});
+  s->play_mode(PlayMode::KickOffLeft);
+  s->run_cycles(5);
+  ASSERT_EQ(s->mode(), PlayMode::KickOffLeft);
+  for (int unum : {2, 3}) {
+    const Eigen::Vector3d p = s->torso(Side::Right, unum);
+    EXPECT_GE(p.x(), kRules.kick_off_clear_x - kSway) << unum;
+    EXPECT_GE(p.head<2>().norm() - kR, kRules.centre_circle_radius - kSway) << unum;
+    EXPECT_GT(p.z(), 0.3) << unum;
+  }
+  EXPECT_NEAR(s->torso(Side::Left, 1).x(), -5.0, kSway);
+}
+
+TEST(RepositionGame, GoalPreparesTheConcedingTeamsKickOff) {
+  // Goal_Left: the right team conceded and kicks off; a left player in the right half goes home.
+  auto s = game_with({{Side::Left, 1, 3.0, 1.0}, {Side::Right, 2, 5.0, 0.0}}, {0.0, 0.0});
+  s->play_mode(PlayMode::GoalLeft);
+  s->run_cycles(5);
+  ASSERT_EQ(s->mode(), PlayMode::GoalLeft);
+  EXPECT_NEAR(s->torso(Side::Left, 1).x(), -kRules.kick_off_clear_x, kSway);
+  EXPECT_NEAR(s->torso(Side::Right, 2).x(), 5.0, kSway);
+}
+
+TEST(RepositionGame, KickInClearsAnOpponentAtTheSpotAfterThePause) {
+  const Eigen::Vector2d spot(3.0, 9.5);
+  auto s = game_with({{Side::Left, 1, 3.4, 9.5},   // the taker's teammate 0.4 m from the ball: repelled
+                      {Side::Right, 2, 3.6, 8.6},  // 1.08 m from the ball
+                      {Side::Left, 3, -4.0, 0.0}},
+                     spot);
+  s->play_mode(PlayMode::KickInLeft);
+  s->run(0.6);  // inside the 1 s pause nothing happens
+  ASSERT_EQ(s->mode(), PlayMode::KickInLeft);
+  EXPECT_LT((s->torso(Side::Right, 2).head<2>() - spot).norm(), 1.2);
+  s->run(0.6);
+  ASSERT_EQ(s->mode(), PlayMode::KickInLeft);
+  const Eigen::Vector2d ball = s->ball_position().head<2>();
+  EXPECT_LT((ball - spot).norm(), 0.01);
+  EXPECT_GE((s->torso(Side::Right, 2).head<2>() - ball).norm() - kR, kRules.free_kick_distance - kSway);
+  EXPECT_GE((s->torso(Side::Left, 1).head<2>() - ball).norm(), kRules.kick_repel_dist - kSway);
+  EXPECT_NEAR(s->torso(Side::Left, 3).x(), -4.0, kSway);
+}
+
+TEST(RepositionGame, GoalKickEmptiesThePenaltyAreaOfOpponents) {
+  const Eigen::Vector2d spot(-14.0, 0.0);
+  auto s = game_with(
+      {{Side::Left, 1, -14.8, 1.5}, {Side::Right, 2, -13.6, 1.8}, {Side::Right, 3, -14.5, -2.0}}, spot);
+  s->play_mode(PlayMode::GoalKickLeft);
+  s->run(1.2);
+  ASSERT_EQ(s->mode(), PlayMode::GoalKickLeft);
+  for (int unum : {2, 3}) {
+    const Eigen::Vector3d p = s->torso(Side::Right, unum);
+    EXPECT_GE(p.x() - kR, -15.0 + 1.8 - kSway) << unum;
+  }
+  EXPECT_NEAR(s->torso(Side::Left, 1).x(), -14.8, kSway);
+}
+
+TEST(RepositionGame, TrainerDropBallClearsBothTeams) {
+  const Eigen::Vector2d ball(5.0, 0.0);
+  auto s =
+      game_with({{Side::Left, 1, 5.8, 0.3}, {Side::Right, 2, 4.3, -0.5}, {Side::Left, 3, -4.0, 0.0}}, ball);
+  s->trainer("(dropBall)");
+  s->run_cycles(3);
+  EXPECT_EQ(s->mode(), PlayMode::PlayOn);
+  EXPECT_NEAR(s->torso(Side::Left, 1).x(), ball.x() - kRules.drop_ball_move_dist, kSway);
+  EXPECT_NEAR(s->torso(Side::Right, 2).x(), ball.x() + kRules.drop_ball_move_dist, kSway);
+  for (const auto& [side, unum] : {std::pair{Side::Left, 1}, std::pair{Side::Right, 2}}) {
+    EXPECT_GE((s->torso(side, unum).head<2>() - ball).norm() - kR, kRules.drop_ball_clear_radius - kSway);
+  }
+}
+
+TEST(RepositionGame, PassModeKeepsAnApproachingOpponentOneMetreAway) {
+  const Eigen::Vector2d ball(0.0, 0.0);
+  auto s = game_with({{Side::Left, 1, -0.4, 0.0}, {Side::Right, 2, 3.0, 1.0}}, ball);
+  s->play_mode(PlayMode::PassLeft);
+  s->run_cycles(2);
+  s->move(Side::Right, 2, 0.5, 0.3);  // the opponent steps up to the ball during the pass
+  s->run_cycles(3);
+  ASSERT_EQ(s->mode(), PlayMode::PassLeft);
+  EXPECT_GE((s->torso(Side::Right, 2).head<2>() - ball).norm(), kRules.pass_mode_min_opp_ball_dist - kSway);
+  EXPECT_NEAR(s->torso(Side::Left, 1).x(), -0.4, kSway);
 }
 
 }  // namespace
