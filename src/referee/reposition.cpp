@@ -24,9 +24,24 @@ constexpr double kReachGrowthPerAttempt = 0.1;
 double own_sign(Side s) { return s == Side::Right ? 1.0 : -1.0; }
 Side opponent(Side s) { return s == Side::Left ? Side::Right : Side::Left; }
 
-// Does a circle of radius r at xy reach into the half of the field that is not `side`'s own?
-bool reaches_other_half(Side side, const Eigen::Vector2d& xy, double r) {
-  return -own_sign(side) * xy.x() + r > 0.0;
+// Does the rectangle [lo, hi], widened by slack, reach into the half of the field that is not `side`'s own?
+bool reaches_other_half(Side side, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double slack) {
+  return side == Side::Left ? hi.x() + slack > 0.0 : lo.x() - slack < 0.0;
+}
+
+// Distance from p to the rectangle [lo, hi] widened by slack (0 inside).
+double distance_to_rect(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                        double slack) {
+  const Eigen::Vector2d below = (lo.array() - slack - p.array()).max(0.0);
+  const Eigen::Vector2d above = (p.array() - hi.array() - slack).max(0.0);
+  return (below + above).norm();
+}
+
+// Distance from p to the farthest corner of the rectangle [lo, hi] widened by slack.
+double farthest_corner(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                       double slack) {
+  const Eigen::Vector2d d = (p - lo).cwiseAbs().cwiseMax((hi - p).cwiseAbs()).array() + slack;
+  return d.norm();
 }
 
 }  // namespace
@@ -38,14 +53,44 @@ double Repositioner::uniform01() {
   return static_cast<double>(rng_() >> 11) * (1.0 / 9007199254740992.0);  // 53 random bits / 2^53
 }
 
+Repositioner::Footprint Repositioner::footprint(const sim::World& world, sim::RobotId robot) {
+  Footprint f;
+  f.centre = world.torso_pose(robot).translation().head<2>();
+  f.min = f.centre;
+  f.max = f.centre;
+  const auto& bodies = world.model(robot).bodies;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (!bodies[b].has_collider) continue;
+    const Eigen::Isometry3d pose = world.body_pose(robot, b);
+    const Eigen::Matrix3d abs_rot = pose.linear().cwiseAbs();
+    const auto& shape = bodies[b].shape;
+    Eigen::Vector3d half = Eigen::Vector3d::Zero();  // half extent of the collider's world-axis box
+    switch (shape.kind) {
+      case robot::ShapeKind::Box:
+        half = abs_rot * (shape.box_size / 2.0);
+        break;
+      case robot::ShapeKind::Sphere:
+        half = Eigen::Vector3d::Constant(shape.radius);
+        break;
+      case robot::ShapeKind::Capsule:
+        half = abs_rot.col(2) * (shape.length / 2.0) + Eigen::Vector3d::Constant(shape.radius);
+        break;
+    }
+    const Eigen::Vector2d c = pose.translation().head<2>();
+    f.min = f.min.cwiseMin(c - half.head<2>());
+    f.max = f.max.cwiseMax(c + half.head<2>());
+  }
+  return f;
+}
+
 std::vector<Repositioner::Spot> Repositioner::spots(const sim::World& world,
                                                     const std::vector<Player>& players) const {
   std::vector<Spot> out;
   out.reserve(players.size());
   for (const auto& p : players) {
     if (!world.has_robot(p.robot)) continue;
-    const Eigen::Vector3d t = world.torso_pose(p.robot).translation();
-    out.push_back({p.robot, p.side, t.head<2>()});
+    const Footprint f = footprint(world, p.robot);
+    out.push_back({p.robot, p.side, f.centre, f.min - f.centre, f.max - f.centre});
   }
   return out;
 }
@@ -120,8 +165,8 @@ int Repositioner::enforce(sim::World& world, std::vector<Spot>& all, Side side, 
   int moved = 0;
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (side != Side::None && all[i].side != side) continue;
-    if (!rule(all[i].xy, 0.0)) continue;
-    const auto obeys = [&](const Eigen::Vector2d& q) { return !rule(q, settle); };
+    if (!rule(all[i].at(all[i].xy), 0.0)) continue;
+    const auto obeys = [&](const Eigen::Vector2d& q) { return !rule(all[i].at(q), settle); };
     const Eigen::Vector2d q = safe_spot(all, i, target(all[i].xy), obeys, ball);
     const double z = world.torso_pose(all[i].robot).translation().z();
     world.translate_robot(all[i].robot, Eigen::Vector3d(q.x(), q.y(), z));
@@ -137,9 +182,8 @@ int Repositioner::keep_in_own_half(sim::World& world, const std::vector<Player>&
   const Eigen::Vector2d ball = world.ball_position().head<2>();
   int moved = 0;
   for (const Side side : {Side::Left, Side::Right}) {
-    const double r = rules_.agent_radius;
-    const Rule rule = [=](const Eigen::Vector2d& xy, double slack) {
-      return reaches_other_half(side, xy, r + slack);
+    const Rule rule = [=](const Footprint& f, double slack) {
+      return reaches_other_half(side, f.min, f.max, slack);
     };
     const double x = own_sign(side) * rules_.kick_off_clear_x;
     const Target target = [=](const Eigen::Vector2d& xy) { return Eigen::Vector2d(x, xy.y()); };
@@ -159,18 +203,20 @@ int Repositioner::clear_team_for_kick_off(sim::World& world, const std::vector<P
   if (team != Side::Left && team != Side::Right) return 0;
   auto all = spots(world, players);
   const Eigen::Vector2d ball = world.ball_position().head<2>();
-  const double r = rules_.agent_radius;
   const double circle = rules_.centre_circle_radius;
+  const Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   Rule rule;
   if (team_kicks_off) {
-    // The kicking team may stand in the centre circle, also on the opponents' side of it, but only when the
-    // whole bounding circle is inside (rcssserver3d: all four corners of the bounding rectangle).
-    rule = [=](const Eigen::Vector2d& xy, double slack) {
-      return reaches_other_half(team, xy, r + slack) && !(xy.norm() + r + slack < circle);
+    // The kicking team may stand in the centre circle, also on the opponents' side of it, but only with all
+    // four corners of its rectangle inside.
+    rule = [=](const Footprint& f, double slack) {
+      return reaches_other_half(team, f.min, f.max, slack) &&
+             !(farthest_corner(centre, f.min, f.max, slack) < circle);
     };
   } else {
-    rule = [=](const Eigen::Vector2d& xy, double slack) {
-      return reaches_other_half(team, xy, r + slack) || xy.norm() - (r + slack) < circle;
+    rule = [=](const Footprint& f, double slack) {
+      return reaches_other_half(team, f.min, f.max, slack) ||
+             distance_to_rect(centre, f.min, f.max, slack) < circle;
     };
   }
   const double x = own_sign(team) * rules_.kick_off_clear_x;
@@ -184,7 +230,7 @@ int Repositioner::repel_for_kick(sim::World& world, const std::vector<Player>& p
   auto all = spots(world, players);
   const Eigen::Vector2d b = ball.head<2>();
   const double d = rules_.kick_repel_dist;
-  const Rule rule = [=](const Eigen::Vector2d& xy, double slack) { return (xy - b).norm() < d + slack; };
+  const Rule rule = [=](const Footprint& f, double slack) { return (f.centre - b).norm() < d + slack; };
   const Target target = [&](const Eigen::Vector2d& xy) { return pushed_out(taker, b, d, xy); };
   return enforce(world, all, taker, rule, target, kOnCircle, b);
 }
@@ -195,25 +241,25 @@ int Repositioner::clear_opponents(sim::World& world, const std::vector<Player>& 
   auto all = spots(world, players);
   const Eigen::Vector2d b = ball.head<2>();
   const Side opp = opponent(taker);
-  const double r = rules_.agent_radius;
   const double move = rules_.free_kick_move_dist;
   if (goal_kick) {
     // The taker's penalty area, x from the goal line to the area's field-side edge.
     const double half_length = spec_.field.length / 2.0;
     const double edge_x = own_sign(taker) * (half_length - spec_.field.penalty_length);
-    const double centre_x = own_sign(taker) * (half_length - spec_.field.penalty_length / 2.0);
-    const double half_x = spec_.field.penalty_length / 2.0;
-    const double half_y = (spec_.field.penalty_width + spec_.field.goal_width) / 2.0;
-    const Rule rule = [=](const Eigen::Vector2d& xy, double slack) {
-      return std::abs(xy.x() - centre_x) < half_x + r + slack && std::abs(xy.y()) < half_y + r + slack;
+    const Eigen::Vector2d area_min(std::min(edge_x, own_sign(taker) * half_length),
+                                   -(spec_.field.penalty_width + spec_.field.goal_width) / 2.0);
+    const Eigen::Vector2d area_max(std::max(edge_x, own_sign(taker) * half_length), -area_min.y());
+    const Rule rule = [=](const Footprint& f, double slack) {
+      return (f.max.array() + slack > area_min.array()).all() &&
+             (f.min.array() - slack < area_max.array()).all();
     };
     const double x = edge_x + own_sign(opp) * move;
     const Target target = [=](const Eigen::Vector2d& xy) { return Eigen::Vector2d(x, xy.y()); };
     return enforce(world, all, opp, rule, target, kSettleMargin, b);
   }
   const double radius = rules_.free_kick_distance;
-  const Rule rule = [=](const Eigen::Vector2d& xy, double slack) {
-    return (xy - b).norm() - (r + slack) < radius;
+  const Rule rule = [=](const Footprint& f, double slack) {
+    return distance_to_rect(b, f.min, f.max, slack) < radius;
   };
   const Target target = [&](const Eigen::Vector2d& xy) { return moved_back(opp, b, move, xy); };
   return enforce(world, all, opp, rule, target, kSettleMargin, b);
@@ -223,11 +269,10 @@ int Repositioner::clear_for_drop_ball(sim::World& world, const std::vector<Playe
                                       const Eigen::Vector3d& ball) {
   auto all = spots(world, players);
   const Eigen::Vector2d b = ball.head<2>();
-  const double r = rules_.agent_radius;
   const double radius = rules_.drop_ball_clear_radius;
   const double move = rules_.drop_ball_move_dist;
-  const Rule rule = [=](const Eigen::Vector2d& xy, double slack) {
-    return (xy - b).norm() - (r + slack) < radius;
+  const Rule rule = [=](const Footprint& f, double slack) {
+    return distance_to_rect(b, f.min, f.max, slack) < radius;
   };
   int moved = 0;
   for (const Side side : {Side::Left, Side::Right}) {
@@ -244,7 +289,7 @@ int Repositioner::keep_opponents_away(sim::World& world, const std::vector<Playe
   const Eigen::Vector2d b = ball.head<2>();
   const Side opp = opponent(passer);
   const double d = rules_.pass_mode_min_opp_ball_dist;
-  const Rule rule = [=](const Eigen::Vector2d& xy, double slack) { return (xy - b).norm() < d + slack; };
+  const Rule rule = [=](const Footprint& f, double slack) { return (f.centre - b).norm() < d + slack; };
   const Target target = [&](const Eigen::Vector2d& xy) { return pushed_out(opp, b, d, xy); };
   return enforce(world, all, opp, rule, target, kOnCircle, b);
 }

@@ -1,11 +1,14 @@
 #pragma once
 // rcssserver3d's player moves around restarts (soccerruleaspect.cpp; rcssserver3d.md 6.3-6.5, 6.7): who is
-// moved where before a kick-off, at a set piece, at a drop ball and in pass mode. A player is its torso
-// centre on the ground plane with a bounding circle of agent_radius. Every move goes through
+// moved where before a kick-off, at a set piece, at a drop ball and in pass mode. Who breaks a rule is
+// decided, as in rcssserver3d, on the player's bounding rectangle (SoccerBase::GetAgentBoundingRect: the
+// ground-plane box around all its colliders, so a standing Nao is about 0.2 x 0.3 m and a fallen one
+// longer), except the radial pushes (repel, pass mode), which use the torso centre. Every move goes through
 // World::translate_robot, as rcssserver3d's SoccerBase::MoveAgent shifts the agent's bodies rigidly: x and y
 // change, torso height and orientation (yaw, and a fallen robot's lean) are kept, velocities are zeroed.
 // Each move is a "safe reposition": the rule's target is kept when it is inside the field and clear of the
-// other players' circles and the ball; otherwise up to max_safe_reposition_attempts candidates around it are
+// other players (agent_radius circles around the torso centres, which must not overlap) and of the ball;
+// otherwise up to max_safe_reposition_attempts candidates around it are
 // sampled from the seeded generator, still obeying the rule, and the first clear one wins (the least
 // crowded obeying one when none is clear). The Referee calls these; they do not change the play mode.
 #include <Eigen/Core>
@@ -24,11 +27,20 @@ namespace kicklab::referee {
 
 class Repositioner {
  public:
+  // Where a player stands on the ground plane: its torso centre and its bounding rectangle.
+  struct Footprint {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    Eigen::Vector2d min = Eigen::Vector2d::Zero();
+    Eigen::Vector2d max = Eigen::Vector2d::Zero();
+  };
+  // The rectangle around a robot's colliders (world axes), now.
+  static Footprint footprint(const sim::World& world, sim::RobotId robot);
+
   Repositioner(const sim::SimSpec& spec, const RefereeRules& rules, std::uint64_t seed);
 
   // Every function returns the number of players it moved.
 
-  // BeforeKickOff (6.3), every cycle: a player whose circle reaches into the other half is moved to
+  // BeforeKickOff (6.3), every cycle: a player whose rectangle reaches into the other half is moved to
   // x = -+kick_off_clear_x (left team -, right team +), y kept, unless start_any_field_position.
   int keep_in_own_half(sim::World& world, const std::vector<Player>& players);
 
@@ -36,8 +48,8 @@ class Repositioner {
   // off (the other team first, as rcssserver3d).
   int clear_for_kick_off(sim::World& world, const std::vector<Player>& players, protocol::Side kicking);
   // One team's half of it. team_kicks_off: its players reaching into the other half go to x = -+
-  // kick_off_clear_x unless completely inside the centre circle. Otherwise: players reaching into the other
-  // half or touching the centre circle go there.
+  // kick_off_clear_x unless their rectangle is completely inside the centre circle. Otherwise: players
+  // reaching into the other half or touching the centre circle go there.
   int clear_team_for_kick_off(sim::World& world, const std::vector<Player>& players, protocol::Side team,
                               bool team_kicks_off);
 
@@ -46,14 +58,14 @@ class Repositioner {
   // Referee calls it once).
   int repel_for_kick(sim::World& world, const std::vector<Player>& players, protocol::Side taker,
                      const Eigen::Vector3d& ball);
-  // Every cycle of a set piece: opponents of `taker` whose circle is within free_kick_distance of the ball
+  // Every cycle of a set piece: opponents of `taker` whose rectangle is within free_kick_distance of the ball
   // are put at x = ball.x -+ free_kick_move_dist (towards their own goal, y kept; when that is off the
   // field, y = ball.y -+ free_kick_move_dist towards the field's long axis, x kept). For a goal kick,
-  // instead (rcssserver3d's UpdateGoalKick clears only the area): opponents whose bounding square touches
+  // instead (rcssserver3d's UpdateGoalKick clears only the area): opponents whose rectangle touches
   // the taker's penalty area go to free_kick_move_dist beyond the area's field-side edge, y kept.
   int clear_opponents(sim::World& world, const std::vector<Player>& players, protocol::Side taker,
                       const Eigen::Vector3d& ball, bool goal_kick);
-  // Drop ball (6.5): players of both teams whose circle is within drop_ball_clear_radius of the ball are
+  // Drop ball (6.5): players of both teams whose rectangle is within drop_ball_clear_radius of the ball are
   // moved drop_ball_move_dist back, as clear_opponents does for one team.
   int clear_for_drop_ball(sim::World& world, const std::vector<Player>& players, const Eigen::Vector3d& ball);
   // Pass mode (6.7), every cycle: opponents of `passer` whose centre is closer than
@@ -62,15 +74,20 @@ class Repositioner {
                           const Eigen::Vector3d& ball);
 
  private:
-  // The players' ground positions as this call has left them so far (moves update them).
+  // The players as this call has left them so far (moves update them). A move translates the robot, so
+  // the rectangle keeps its offsets from the torso centre.
   struct Spot {
     sim::RobotId robot = 0;
     protocol::Side side = protocol::Side::None;
     Eigen::Vector2d xy = Eigen::Vector2d::Zero();
+    Eigen::Vector2d to_min = Eigen::Vector2d::Zero();  // rectangle corners minus xy
+    Eigen::Vector2d to_max = Eigen::Vector2d::Zero();
+    Footprint at(const Eigen::Vector2d& p) const { return {p, p + to_min, p + to_max}; }
   };
-  // rule(xy, slack): true while a player at xy breaks the rule, its circle widened by slack (the moved
-  // player must end with a margin, so that a standing robot's sway does not make it break the rule again).
-  using Rule = std::function<bool(const Eigen::Vector2d&, double slack)>;
+  // rule(footprint, slack): true while a player standing there breaks the rule, its rectangle (or, for the
+  // radial rules, its centre's distance) widened by slack. A moved player must obey with a margin, so that
+  // a standing robot's sway does not make it break the rule again in the next cycle.
+  using Rule = std::function<bool(const Footprint&, double slack)>;
   // target(xy): where the rule puts a player that stands at xy.
   using Target = std::function<Eigen::Vector2d(const Eigen::Vector2d&)>;
 

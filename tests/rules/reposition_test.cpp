@@ -66,6 +66,22 @@ std::unique_ptr<Scene> scene_with(const std::vector<Placed>& placed, const Eigen
 
 Eigen::Vector2d xy(Scene& s, Side side, int unum) { return s.torso(side, unum).head<2>(); }
 
+// The rules judge a player by its bounding rectangle.
+Repositioner::Footprint rect(Scene& s, Side side, int unum) {
+  return Repositioner::footprint(s.sim().world(), *s.robot(side, unum));
+}
+double distance_to(const Repositioner::Footprint& f, const Eigen::Vector2d& p) {
+  const double dx = std::max({f.min.x() - p.x(), 0.0, p.x() - f.max.x()});
+  const double dy = std::max({f.min.y() - p.y(), 0.0, p.y() - f.max.y()});
+  return std::hypot(dx, dy);
+}
+bool overlaps(const Repositioner::Footprint& f, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  return f.max.x() > lo.x() && f.min.x() < hi.x() && f.max.y() > lo.y() && f.min.y() < hi.y();
+}
+// The left penalty area.
+const Eigen::Vector2d kAreaMin(-15.0, -3.0);
+const Eigen::Vector2d kAreaMax(-15.0 + 1.8, 3.0);
+
 // No two players closer than two bounding circles.
 void expect_apart(Scene& s) {
   const auto ps = players_of(s);
@@ -76,6 +92,23 @@ void expect_apart(Scene& s) {
                                     << ps[j].unum;
     }
   }
+}
+
+TEST(Reposition, FootprintIsTheRectangleAroundTheStandingRobot) {
+  auto s = scene_with({{Side::Left, 1, -5.0, 0.0}}, {0.0, 0.0});
+  const auto f = rect(*s, Side::Left, 1);
+  const Eigen::Vector2d size = f.max - f.min;
+  EXPECT_TRUE((f.min.array() < f.centre.array()).all() && (f.centre.array() < f.max.array()).all());
+  EXPECT_GT(size.y(), 0.2);  // shoulder to shoulder, across its facing (+x)
+  EXPECT_LT(size.y(), 0.4);
+  EXPECT_GT(size.x(), 0.15);  // heel to toe
+  EXPECT_LT(size.x(), size.y());
+  // Turned to face +y the rectangle turns with it.
+  s->move(Side::Left, 1, -5.0, 0.0, 90.0);
+  s->run_cycles(3);
+  const auto g = rect(*s, Side::Left, 1);
+  EXPECT_NEAR(g.max.x() - g.min.x(), size.y(), 0.01);
+  EXPECT_NEAR(g.max.y() - g.min.y(), size.x(), 0.01);
 }
 
 TEST(Reposition, KickOffSendsTheOtherTeamToItsHalfAndOutOfTheCentreCircle) {
@@ -91,7 +124,7 @@ TEST(Reposition, KickOffSendsTheOtherTeamToItsHalfAndOutOfTheCentreCircle) {
   EXPECT_NEAR(xy(*s, Side::Right, 2).y(), 2.0, 0.02);         // y kept
   EXPECT_NEAR(s->torso(Side::Right, 2).z(), z_before, kTol);  // torso height kept
   EXPECT_NEAR(xy(*s, Side::Right, 3).x(), kRules.kick_off_clear_x, kTol);
-  EXPECT_GE(xy(*s, Side::Right, 3).norm() - kR, kRules.centre_circle_radius);
+  EXPECT_GE(distance_to(rect(*s, Side::Right, 3), Eigen::Vector2d::Zero()), kRules.centre_circle_radius);
   EXPECT_NEAR(xy(*s, Side::Right, 4).x(), 6.0, 0.02);
   EXPECT_NEAR(xy(*s, Side::Left, 1).x(), -5.0, 0.02);
   // Cleared players are not moved again in the next cycle.
@@ -99,12 +132,15 @@ TEST(Reposition, KickOffSendsTheOtherTeamToItsHalfAndOutOfTheCentreCircle) {
 }
 
 TEST(Reposition, KickOffLetsTheKickingTeamStayCompletelyInsideTheCentreCircle) {
-  auto s = scene_with({{Side::Left, 1, 0.6, 0.3},   // opponents' side, but wholly inside the circle
-                       {Side::Left, 2, 1.5, 0.8},   // opponents' side, circle pokes out of the centre circle
+  auto s = scene_with({{Side::Left, 1, 0.6, 0.3},  // opponents' side, but wholly inside the circle
+                       {Side::Left, 2, 1.7, 0.8},  // opponents' side, a corner pokes out of the centre circle
                        {Side::Left, 3, 4.0, -3.0},  // opponents' half
                        {Side::Right, 4, 8.0, 0.0}},
                       {0.0, 0.0});
   Repositioner rep(s->sim().spec(), kRules, 1);
+  // L2's corners before the move: the one farthest from the centre spot is outside the circle.
+  const auto f2 = rect(*s, Side::Left, 2);
+  EXPECT_GT(std::hypot(f2.max.x(), f2.max.y()), kRules.centre_circle_radius);
   EXPECT_EQ(rep.clear_for_kick_off(s->sim().world(), players_of(*s), Side::Left), 2);
   EXPECT_NEAR(xy(*s, Side::Left, 1).x(), 0.6, 0.02);
   EXPECT_NEAR(xy(*s, Side::Left, 2).x(), -kRules.kick_off_clear_x, kTol);
@@ -113,15 +149,21 @@ TEST(Reposition, KickOffLetsTheKickingTeamStayCompletelyInsideTheCentreCircle) {
 }
 
 TEST(Reposition, BeforeKickOffKeepsBothTeamsInTheirHalvesUnlessAnyPositionIsAllowed) {
-  const std::vector<Placed> placed{
-      {Side::Left, 1, 0.2, 1.0}, {Side::Right, 2, -0.3, -1.0}, {Side::Right, 3, 0.3, 4.0}};
+  // All face +x. R3's centre is in its half but its heels reach over x = 0; L4's toes stop short of it.
+  const std::vector<Placed> placed{{Side::Left, 1, 0.2, 1.0},
+                                   {Side::Right, 2, -0.3, -1.0},
+                                   {Side::Right, 3, 0.03, 4.0},
+                                   {Side::Left, 4, -0.25, -4.0}};
   {
     auto s = scene_with(placed, {0.0, 0.0});
+    EXPECT_LT(rect(*s, Side::Right, 3).min.x(), 0.0);
+    EXPECT_LT(rect(*s, Side::Left, 4).max.x(), 0.0);
     Repositioner rep(s->sim().spec(), kRules, 1);
-    EXPECT_EQ(rep.keep_in_own_half(s->sim().world(), players_of(*s)), 3);  // R3's circle reaches over x = 0
+    EXPECT_EQ(rep.keep_in_own_half(s->sim().world(), players_of(*s)), 3);
     EXPECT_NEAR(xy(*s, Side::Left, 1).x(), -kRules.kick_off_clear_x, kTol);
     EXPECT_NEAR(xy(*s, Side::Right, 2).x(), kRules.kick_off_clear_x, kTol);
     EXPECT_NEAR(xy(*s, Side::Right, 3).x(), kRules.kick_off_clear_x, kTol);
+    EXPECT_NEAR(xy(*s, Side::Left, 4).x(), -0.25, 0.02);  // a kicker may stand right behind the line
     EXPECT_EQ(rep.keep_in_own_half(s->sim().world(), players_of(*s)), 0);
   }
   {
@@ -137,9 +179,9 @@ TEST(Reposition, BeforeKickOffKeepsBothTeamsInTheirHalvesUnlessAnyPositionIsAllo
 TEST(Reposition, KickInClearsOpponentsFromTheSpotButNotTheTakersTeam) {
   const Eigen::Vector2d spot(3.0, 10.0 - 0.042);
   auto s = scene_with({{Side::Left, 1, 2.5, 9.3},    // the taker's teammate, near the spot
-                       {Side::Right, 2, 3.5, 8.8},   // 1.27 m from the spot
-                       {Side::Right, 3, 1.8, 8.5},   // 1.9 m
-                       {Side::Right, 4, 7.0, 8.0}},  // 4.5 m: stays
+                       {Side::Right, 2, 3.5, 8.8},   // its rectangle 1.1 m from the spot
+                       {Side::Right, 3, 1.8, 8.5},   // 1.7 m
+                       {Side::Right, 4, 7.0, 8.0}},  // 3.9 m: stays
                       spot);
   Repositioner rep(s->sim().spec(), kRules, 1);
   EXPECT_EQ(rep.clear_opponents(s->sim().world(), players_of(*s), Side::Left,
@@ -147,7 +189,7 @@ TEST(Reposition, KickInClearsOpponentsFromTheSpotButNotTheTakersTeam) {
             2);
   for (int unum : {2, 3}) {
     const Eigen::Vector2d p = xy(*s, Side::Right, unum);
-    EXPECT_GE((p - spot).norm() - kR, kRules.free_kick_distance - kTol) << unum;
+    EXPECT_GE(distance_to(rect(*s, Side::Right, unum), spot), kRules.free_kick_distance) << unum;
     EXPECT_GT(p.x(), spot.x());  // towards the right team's own goal
     EXPECT_LE(std::abs(p.y()), 10.0);
   }
@@ -161,18 +203,16 @@ TEST(Reposition, GoalKickClearsThePenaltyAreaOfOpponents) {
   auto s = scene_with({{Side::Left, 1, -14.6, 1.2},
                        {Side::Right, 2, -14.3, 2.0},   // inside the left penalty area
                        {Side::Right, 3, -13.4, -1.0},  // inside
-                       {Side::Right, 4, -12.9, -3.2},  // outside, but its circle overlaps the area's corner
+                       {Side::Right, 4, -13.3, -3.1},  // centre outside, but the rectangle overlaps
                        {Side::Right, 5, -11.5, 0.0}},  // 2.5 m from the spot, clear of the area: stays
                       spot);
   Repositioner rep(s->sim().spec(), kRules, 1);
   EXPECT_EQ(rep.clear_opponents(s->sim().world(), players_of(*s), Side::Left,
                                 Eigen::Vector3d(spot.x(), spot.y(), 0.042), true),
             3);
-  const double area_edge = -15.0 + 1.8;
   for (int unum : {2, 3, 4}) {
-    const Eigen::Vector2d p = xy(*s, Side::Right, unum);
-    const bool clear = p.x() - kR >= area_edge - kTol || std::abs(p.y()) - kR >= 3.0 - kTol;
-    EXPECT_TRUE(clear) << unum << " at " << p.transpose();
+    EXPECT_FALSE(overlaps(rect(*s, Side::Right, unum), kAreaMin, kAreaMax))
+        << unum << " at " << xy(*s, Side::Right, unum).transpose();
   }
   EXPECT_NEAR(xy(*s, Side::Right, 5).x(), -11.5, 0.02);
   EXPECT_NEAR(xy(*s, Side::Left, 1).x(), -14.6, 0.02);
@@ -226,9 +266,9 @@ TEST(Reposition, DropBallMovesBothTeamsBackAndAlongTheGoalLineWhenBehindIt) {
     const Eigen::Vector2d r1 = xy(*s, Side::Right, 1);
     EXPECT_NEAR(r1.x(), 14.2, 0.02);
     EXPECT_NEAR(r1.y(), ball.y() - kRules.drop_ball_move_dist, kTol);
-    for (const Eigen::Vector2d& p : {r1, xy(*s, Side::Left, 2)}) {
-      EXPECT_GE((p - ball).norm() - kR, kRules.drop_ball_clear_radius - kTol);
-      EXPECT_LE(std::abs(p.x()), 15.0);
+    for (const auto& [side, unum] : {std::pair{Side::Right, 1}, std::pair{Side::Left, 2}}) {
+      EXPECT_GE(distance_to(rect(*s, side, unum), ball), kRules.drop_ball_clear_radius);
+      EXPECT_LE(std::abs(xy(*s, side, unum).x()), 15.0);
     }
   }
 }
@@ -247,7 +287,8 @@ TEST(Reposition, PassModeKeepsOpponentsOneMetreFromTheBall) {
 }
 
 // Six right players in the left half on one line, and one already standing where the first would go: the
-// safe reposition spreads them so that no two circles overlap, all in the right half out of the circle.
+// safe reposition spreads them so that no two players' circles overlap, all in the right half and out of the
+// centre circle.
 std::vector<Placed> crowd() {
   return {{Side::Left, 1, -6.0, 5.0},  {Side::Right, 2, -1.0, 0.0}, {Side::Right, 3, -2.0, 0.0},
           {Side::Right, 4, -3.0, 0.0}, {Side::Right, 5, -4.0, 0.0}, {Side::Right, 6, -5.0, 0.0},
@@ -260,8 +301,9 @@ TEST(Reposition, SafeRepositionNeverPutsPlayersOntoOneAnother) {
   EXPECT_EQ(rep.clear_for_kick_off(s->sim().world(), players_of(*s), Side::Left), 6);
   for (int unum = 2; unum <= 7; ++unum) {
     const Eigen::Vector2d p = xy(*s, Side::Right, unum);
-    EXPECT_GE(p.x() - kR, 0.0) << unum;
-    EXPECT_GE(p.norm() - kR, kRules.centre_circle_radius) << unum;
+    const auto f = rect(*s, Side::Right, unum);
+    EXPECT_GE(f.min.x(), 0.0) << unum;
+    EXPECT_GE(distance_to(f, Eigen::Vector2d::Zero()), kRules.centre_circle_radius) << unum;
     EXPECT_LE(std::abs(p.x()), 15.0);
     EXPECT_LE(std::abs(p.y()), 10.0);
   }
@@ -324,7 +366,8 @@ TEST(RepositionGame, KickOffClearsTheOtherTeamFromTheKickersHalfAndTheCircle) {
   for (int unum : {2, 3}) {
     const Eigen::Vector3d p = s->torso(Side::Right, unum);
     EXPECT_GE(p.x(), kRules.kick_off_clear_x - kSway) << unum;
-    EXPECT_GE(p.head<2>().norm() - kR, kRules.centre_circle_radius - kSway) << unum;
+    EXPECT_GE(distance_to(rect(*s, Side::Right, unum), Eigen::Vector2d::Zero()), kRules.centre_circle_radius)
+        << unum;
     EXPECT_GT(p.z(), 0.3) << unum;
   }
   EXPECT_NEAR(s->torso(Side::Left, 1).x(), -5.0, kSway);
@@ -343,7 +386,7 @@ TEST(RepositionGame, GoalPreparesTheConcedingTeamsKickOff) {
 TEST(RepositionGame, KickInClearsAnOpponentAtTheSpotAfterThePause) {
   const Eigen::Vector2d spot(3.0, 9.5);
   auto s = game_with({{Side::Left, 1, 3.4, 9.5},   // the taker's teammate 0.4 m from the ball: repelled
-                      {Side::Right, 2, 3.6, 8.6},  // 1.08 m from the ball
+                      {Side::Right, 2, 3.6, 8.6},  // its rectangle 0.93 m from the ball
                       {Side::Left, 3, -4.0, 0.0}},
                      spot);
   s->play_mode(PlayMode::KickInLeft);
@@ -354,7 +397,7 @@ TEST(RepositionGame, KickInClearsAnOpponentAtTheSpotAfterThePause) {
   ASSERT_EQ(s->mode(), PlayMode::KickInLeft);
   const Eigen::Vector2d ball = s->ball_position().head<2>();
   EXPECT_LT((ball - spot).norm(), 0.01);
-  EXPECT_GE((s->torso(Side::Right, 2).head<2>() - ball).norm() - kR, kRules.free_kick_distance - kSway);
+  EXPECT_GE(distance_to(rect(*s, Side::Right, 2), ball), kRules.free_kick_distance);
   EXPECT_GE((s->torso(Side::Left, 1).head<2>() - ball).norm(), kRules.kick_repel_dist - kSway);
   EXPECT_NEAR(s->torso(Side::Left, 3).x(), -4.0, kSway);
 }
@@ -366,10 +409,7 @@ TEST(RepositionGame, GoalKickEmptiesThePenaltyAreaOfOpponents) {
   s->play_mode(PlayMode::GoalKickLeft);
   s->run(1.2);
   ASSERT_EQ(s->mode(), PlayMode::GoalKickLeft);
-  for (int unum : {2, 3}) {
-    const Eigen::Vector3d p = s->torso(Side::Right, unum);
-    EXPECT_GE(p.x() - kR, -15.0 + 1.8 - kSway) << unum;
-  }
+  for (int unum : {2, 3}) EXPECT_FALSE(overlaps(rect(*s, Side::Right, unum), kAreaMin, kAreaMax)) << unum;
   EXPECT_NEAR(s->torso(Side::Left, 1).x(), -14.8, kSway);
 }
 
@@ -383,7 +423,7 @@ TEST(RepositionGame, TrainerDropBallClearsBothTeams) {
   EXPECT_NEAR(s->torso(Side::Left, 1).x(), ball.x() - kRules.drop_ball_move_dist, kSway);
   EXPECT_NEAR(s->torso(Side::Right, 2).x(), ball.x() + kRules.drop_ball_move_dist, kSway);
   for (const auto& [side, unum] : {std::pair{Side::Left, 1}, std::pair{Side::Right, 2}}) {
-    EXPECT_GE((s->torso(side, unum).head<2>() - ball).norm() - kR, kRules.drop_ball_clear_radius - kSway);
+    EXPECT_GE(distance_to(rect(*s, side, unum), ball), kRules.drop_ball_clear_radius);
   }
 }
 
