@@ -2,15 +2,15 @@
 // rcssserver3d's player moves around restarts (soccerruleaspect.cpp; rcssserver3d.md 6.3-6.5, 6.7): who is
 // moved where before a kick-off, at a set piece, at a drop ball and in pass mode. Who breaks a rule is
 // decided, as in rcssserver3d, on the player's bounding rectangle (SoccerBase::GetAgentBoundingRect: the
-// ground-plane box around all its colliders, so a standing Nao is about 0.2 x 0.3 m and a fallen one
-// longer), except the radial pushes (repel, pass mode), which use the torso centre. Every move goes through
-// World::translate_robot, as rcssserver3d's SoccerBase::MoveAgent shifts the agent's bodies rigidly: x and y
-// change, torso height and orientation (yaw, and a fallen robot's lean) are kept, velocities are zeroed.
-// Each move is a "safe reposition": the rule's target is kept when it is inside the field and clear of the
-// other players (agent_radius circles around the torso centres, which must not overlap) and of the ball;
-// otherwise up to max_safe_reposition_attempts candidates around it are
-// sampled from the seeded generator, still obeying the rule, and the first clear one wins (the least
-// crowded obeying one when none is clear). The Referee calls these; they do not change the play mode.
+// ground-plane box around all its colliders: a standing Nao is about 0.26 m heel to toe by 0.29 m across,
+// a fallen one longer), except the radial pushes (repel, pass mode), which use the torso centre. Every move
+// goes through World::translate_robot, as rcssserver3d's SoccerBase::MoveAgent shifts the agent's bodies
+// rigidly: x and y change, torso height and orientation (yaw, a fallen robot's lean) are kept, velocities
+// are zeroed. Each move is a "safe reposition": the rule's target is kept when it is inside the field and
+// clear of the other players (agent_radius circles around the torso centres must not overlap) and of the
+// ball; otherwise up to max_safe_reposition_attempts candidates around it are sampled from the seeded
+// generator, still obeying the rule and inside the field, and the first clear one wins (the least crowded
+// one when none is clear). The Referee calls these; they do not change the play mode.
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
