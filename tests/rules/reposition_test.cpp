@@ -117,12 +117,16 @@ TEST(Reposition, KickOffSendsTheOtherTeamToItsHalfAndOutOfTheCentreCircle) {
                        {Side::Right, 3, 1.5, -0.5},  // own half, but in the centre circle
                        {Side::Right, 4, 6.0, 3.0}},  // where it belongs
                       {0.0, 0.0});
-  const double z_before = s->torso(Side::Right, 2).z();
+  s->move(Side::Right, 2, -1.0, 2.0, 37.0);  // facing 37 degrees: the move keeps that
+  s->run_cycles(3);
+  const Eigen::Isometry3d before = s->sim().world().torso_pose(*s->robot(Side::Right, 2));
   Repositioner rep(s->sim().spec(), kRules, 1);
   EXPECT_EQ(rep.clear_for_kick_off(s->sim().world(), players_of(*s), Side::Left), 2);
   EXPECT_NEAR(xy(*s, Side::Right, 2).x(), kRules.kick_off_clear_x, kTol);
-  EXPECT_NEAR(xy(*s, Side::Right, 2).y(), 2.0, 0.02);         // y kept
-  EXPECT_NEAR(s->torso(Side::Right, 2).z(), z_before, kTol);  // torso height kept
+  EXPECT_NEAR(xy(*s, Side::Right, 2).y(), 2.0, 0.02);  // y kept
+  const Eigen::Isometry3d after = s->sim().world().torso_pose(*s->robot(Side::Right, 2));
+  EXPECT_NEAR(after.translation().z(), before.translation().z(), kTol);  // torso height kept
+  EXPECT_LT((after.linear() - before.linear()).norm(), 1e-9);            // and orientation
   EXPECT_NEAR(xy(*s, Side::Right, 3).x(), kRules.kick_off_clear_x, kTol);
   EXPECT_GE(distance_to(rect(*s, Side::Right, 3), Eigen::Vector2d::Zero()), kRules.centre_circle_radius);
   EXPECT_NEAR(xy(*s, Side::Right, 4).x(), 6.0, 0.02);
@@ -200,11 +204,13 @@ TEST(Reposition, KickInClearsOpponentsFromTheSpotButNotTheTakersTeam) {
 
 TEST(Reposition, GoalKickClearsThePenaltyAreaOfOpponents) {
   const Eigen::Vector2d spot(-14.0, 0.0);
+  // R5 is 1.7 m from the spot but clear of the area: rcssserver3d's UpdateGoalKick clears only the area,
+  // not the free-kick circle, so it stays.
   auto s = scene_with({{Side::Left, 1, -14.6, 1.2},
                        {Side::Right, 2, -14.3, 2.0},   // inside the left penalty area
                        {Side::Right, 3, -13.4, -1.0},  // inside
                        {Side::Right, 4, -13.3, -3.1},  // centre outside, but the rectangle overlaps
-                       {Side::Right, 5, -11.5, 0.0}},  // 2.5 m from the spot, clear of the area: stays
+                       {Side::Right, 5, -12.2, 0.0}},
                       spot);
   Repositioner rep(s->sim().spec(), kRules, 1);
   EXPECT_EQ(rep.clear_opponents(s->sim().world(), players_of(*s), Side::Left,
@@ -214,7 +220,7 @@ TEST(Reposition, GoalKickClearsThePenaltyAreaOfOpponents) {
     EXPECT_FALSE(overlaps(rect(*s, Side::Right, unum), kAreaMin, kAreaMax))
         << unum << " at " << xy(*s, Side::Right, unum).transpose();
   }
-  EXPECT_NEAR(xy(*s, Side::Right, 5).x(), -11.5, 0.02);
+  EXPECT_NEAR(xy(*s, Side::Right, 5).x(), -12.2, 0.02);
   EXPECT_NEAR(xy(*s, Side::Left, 1).x(), -14.6, 0.02);
   expect_apart(*s);
 }
