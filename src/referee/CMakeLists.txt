@@ -1,1 +1,1 @@
-kicklab_library(referee DEPS kicklab_sim kicklab_protocol)
+kicklab_library(referee DEPS kicklab_sim kicklab_robot kicklab_protocol)
