@@ -12,6 +12,7 @@ packages=(
   libfmt-dev libspdlog-dev
   nlohmann-json3-dev    # JSON (bench output, histories)
   libtomlplusplus-dev   # TOML (data files: robots, simulator settings, parameters)
+  zlib1g-dev            # gzip replays (the monitor log, as RoboViz reads it)
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev  # libFuzzer targets
 )

@@ -1,7 +1,7 @@
 # The `kicklab` program: one binary, one subcommand per file (cmd_*.cpp).
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(kicklab ${app_srcs})
-target_link_libraries(kicklab PRIVATE kicklab_server kicklab_bench_scenarios CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt)
+target_link_libraries(kicklab PRIVATE kicklab_match kicklab_bench_scenarios CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog fmt::fmt)
 target_include_directories(kicklab PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 kicklab_warnings(kicklab)
 set_target_properties(kicklab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

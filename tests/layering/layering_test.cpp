@@ -22,11 +22,13 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"sim", {"sexp", "protocol", "robot"}},
       {"referee", {"sexp", "protocol", "robot", "sim"}},
       {"server", {"sexp", "protocol", "robot", "sim", "referee"}},
+      {"match", {"sexp", "protocol", "robot", "sim", "referee", "server", "agent"}},
       {"agent", {"sexp", "protocol", "robot"}},
       {"opt", {}},
-      {"tasks", {"sexp", "protocol", "robot", "sim", "referee", "server", "agent", "opt"}},
-      {"experiments", {"sexp", "protocol", "robot", "sim", "referee", "server", "agent", "opt", "tasks"}},
-      {"apps", {"sexp", "protocol", "robot", "sim", "referee", "server", "agent", "opt", "tasks", "experiments"}},
+      {"tasks", {"sexp", "protocol", "robot", "sim", "referee", "server", "match", "agent", "opt"}},
+      {"experiments", {"sexp", "protocol", "robot", "sim", "referee", "server", "match", "agent", "opt", "tasks"}},
+      {"apps",
+       {"sexp", "protocol", "robot", "sim", "referee", "server", "match", "agent", "opt", "tasks", "experiments"}},
   };
   return table;
 }
