@@ -55,13 +55,4 @@ Placement init_placement(Side side, int index, const sim::SimSpec& spec) {
   return p;
 }
 
-Placement outside_placement(Side side, int unum, double ball_y, const sim::SimSpec& spec) {
-  const double x = (side == Side::Right ? 0.6 : -0.6) * (7 - unum);
-  const double y = (spec.field.width / 2.0 + 0.5) * (ball_y >= 0.0 ? -1.0 : 1.0);
-  Placement p;
-  p.torso = Eigen::Vector3d(x, y, 1.0);
-  p.yaw = team_yaw(side);
-  return p;
-}
-
 }  // namespace kicklab::server

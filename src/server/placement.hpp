@@ -29,8 +29,4 @@ Placement beam_placement(const protocol::BeamAction& beam, protocol::Side side, 
 // the right team mirrored in x, facing -x. `index` counts the team's earlier inits.
 Placement init_placement(protocol::Side side, int index, const sim::SimSpec& spec);
 
-// RepositionOutsidePos (trainer repos, fouls): x = -+0.6 (7 - unum), y = (W/2 + 0.5) on the side away from
-// the ball, z = 1.0 as measured on rcssserver3d after (repos).
-Placement outside_placement(protocol::Side side, int unum, double ball_y, const sim::SimSpec& spec);
-
 }  // namespace kicklab::server

@@ -92,6 +92,7 @@ std::vector<ScriptedAgentConfig> parse_inprocess_list(std::string_view list) {
     const std::size_t in_team = k % 11;
     out[k].team = k < 11 ? "kicklab" : "kicklab2";
     out[k].unum = static_cast<int>(in_team) + 1;
+    out[k].robot_type = kLegalTeamTypes[in_team];
     out[k].beam_x = -2.0 - 3.0 * static_cast<double>(in_team / 4);
     out[k].beam_y = -6.0 + 4.0 * static_cast<double>(in_team % 4);
   }

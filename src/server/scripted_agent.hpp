@@ -44,9 +44,14 @@ ScriptedAgentConfig with_effectors(ScriptedAgentConfig c);
 std::string scripted_scene(const ScriptedAgentConfig& c);
 std::string scripted_reply(const ScriptedAgentConfig& c, std::size_t perception_index);
 
+// Robot types by place in a team (unum - 1) that keep rcssserver3d's limits (at most 7 of one type, at least
+// 3 types, any two types together at most 9; rcssserver3d.md 3.4) whatever the team's size.
+inline constexpr int kLegalTeamTypes[11] = {0, 1, 2, 3, 4, 0, 1, 2, 3, 4, 0};
+
 // Parses an --inprocess list: comma-separated "<behaviour>[:<count>]" items, e.g. "stand", "stand:22",
 // "wiggle:2,stand:3". Agents alternate between two teams only once the first 11 are placed: the first 11
-// join team "kicklab" (left), the next 11 "kicklab2" (right); each gets a distinct beam spot.
+// join team "kicklab" (left), the next 11 "kicklab2" (right); each gets a distinct beam spot and the robot
+// type kLegalTeamTypes gives its place in the team.
 // Throws std::invalid_argument naming the bad item.
 std::vector<ScriptedAgentConfig> parse_inprocess_list(std::string_view list);
 

@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "protocol/perception.hpp"
+#include "referee/team_composition.hpp"
 #include "server/placement.hpp"
 #include "sim/vision.hpp"
 
@@ -94,7 +95,9 @@ Simulation::Simulation(SimulationOptions options)
   if (options_.physics) spec_.physics.mode = *options_.physics;
   if (!options_.noise) spec_.vision.noise = false;
   world_ = std::make_unique<sim::World>(spec_, options_.seed);
-  referee_ = std::make_unique<referee::Referee>(spec_);
+  const referee::RefereeRules rules = options_.rules.value_or(referee::RefereeRules{});
+  game_ = referee::GameState(referee::GameRules{rules.half_time, rules.single_half});
+  referee_ = std::make_unique<referee::Referee>(spec_, rules, derived_rng(options_.seed, 1)());
   try {
     monitor_ = std::make_unique<sim::MonitorScene>(sim::default_monitor_scene_data(options_.data_dir));
   } catch (const std::exception& e) {
@@ -273,8 +276,9 @@ void Simulation::apply_trainer(const protocol::TrainerCommand& command) {
           Agent* a = selected_or(c.unum, c.team);
           if (!a || !a->robot) return;
           if (!c.unum || !c.team) {  // (agent) alone: move the selected player away
-            const auto p = outside_placement(a->side, a->unum, world_->ball_position().y(), spec_);
-            world_->place_robot(*a->robot, p.torso, p.yaw);
+            const Eigen::Vector3d p = referee::reposition_outside_position(spec_, referee_->rules(), a->side,
+                                                                         a->unum, world_->ball_position());
+            world_->place_robot(*a->robot, p, team_yaw(a->side));
             return;
           }
           if (c.pos) world_->translate_robot(*a->robot, *c.pos);
@@ -295,8 +299,7 @@ void Simulation::apply_trainer(const protocol::TrainerCommand& command) {
           game_.set_play_mode(side == Side::Right ? referee::PlayMode::KickOffRight
                                                   : referee::PlayMode::KickOffLeft);
         } else if constexpr (std::is_same_v<T, protocol::TrainerDropBall>) {
-          // The repositioning of players and ball is the referee's (next issue); the mode change is here.
-          game_.set_play_mode(referee::PlayMode::PlayOn);
+          referee_->drop_ball(game_, *world_, referee_players());
         } else if constexpr (std::is_same_v<T, protocol::TrainerTime>) {
           game_.set_time(c.time);
         } else if constexpr (std::is_same_v<T, protocol::TrainerScore>) {
@@ -329,8 +332,9 @@ void Simulation::apply_trainer(const protocol::TrainerCommand& command) {
         } else if constexpr (std::is_same_v<T, protocol::TrainerRepos>) {
           Agent* a = selected_or(c.unum, c.team);
           if (!a || !a->robot) return;
-          const auto p = outside_placement(a->side, a->unum, world_->ball_position().y(), spec_);
-          world_->place_robot(*a->robot, p.torso, p.yaw);
+          const Eigen::Vector3d p = referee::reposition_outside_position(spec_, referee_->rules(), a->side, a->unum,
+                                                                       world_->ball_position());
+          world_->place_robot(*a->robot, p, team_yaw(a->side));
         } else if constexpr (std::is_same_v<T, protocol::TrainerReqFullState>) {
           full_state_requested_ = true;
         } else if constexpr (std::is_same_v<T, protocol::TrainerKillSim>) {
@@ -394,6 +398,9 @@ void Simulation::apply_actions(Agent& a) {
     if (action.init) a.deferred.emplace_back(std::move(*action.init));
     if (action.beam) a.deferred.emplace_back(*action.beam);
     if (action.say) a.say = std::move(*action.say);
+    if (action.pass && a.robot && a.side != Side::None) {
+      referee_->request_pass(game_, *world_, referee_players(), a.side, a.unum);
+    }
   }
   a.inbox.clear();
   a.syn = false;
@@ -486,6 +493,18 @@ void Simulation::apply_init(Agent& a, const protocol::InitAction& init) {
     fault(a, fmt::format("init: player number {} of team '{}' is taken; ignored", unum, *init.team));
     return;
   }
+  std::vector<int> team_types;
+  for (const auto& o : agents_) {
+    if (o->robot && o->side == side) team_types.push_back(o->robot_type);
+  }
+  if (static_cast<int>(team_types.size()) >= referee_->rules().players_per_team) {
+    fault(a, fmt::format("init: team '{}' already has {} players; refused", *init.team, team_types.size()));
+    return;
+  }
+  if (auto refusal = referee::robot_type_refusal(team_types, a.robot_type, referee_->rules())) {
+    fault(a, fmt::format("init: {} (team '{}'); refused", *refusal, *init.team));
+    return;
+  }
   game_.join_team(*init.team);
   a.side = side;
   a.team = *init.team;
@@ -571,11 +590,19 @@ void Simulation::cycle() {
   // from the pinned ball, and a trainer's ball command of the next cycle still overrides it.
   // The automatic referee (goals, outs, set pieces, kick-off, drop ball) runs at the same point, in
   // rcssserver3d's GameControlServer::Update: its mode changes show in the next cycle's perceptions.
-  referee_->update(game_, *world_, ball_touches());
+  referee_->update(game_, *world_, referee_players(), ball_touches());
   if (game_.play_mode() == referee::PlayMode::BeforeKickOff) {
     world_->set_ball_position(Eigen::Vector3d(0.0, 0.0, spec_.ball.radius));
     world_->set_ball_velocity(Eigen::Vector3d::Zero());
   }
+}
+
+std::vector<referee::Player> Simulation::referee_players() const {
+  std::vector<referee::Player> out;
+  for (const auto& p : agents_) {
+    if (p->robot && p->side != Side::None) out.push_back(referee::Player{p->side, p->unum, *p->robot, p->robot_type});
+  }
+  return out;
 }
 
 std::vector<referee::BallTouch> Simulation::ball_touches() const {
@@ -683,6 +710,15 @@ void Simulation::send_monitor() {
   g.play_mode = static_cast<int>(game_.play_mode());
   g.team_left = game_.team_name(Side::Left);
   g.team_right = game_.team_name(Side::Right);
+  g.pass_mode_score_wait_left = referee_->pass_score_wait(Side::Left);
+  g.pass_mode_score_wait_right = referee_->pass_score_wait(Side::Right);
+  const auto& fouls = referee_->fouls();
+  g.new_fouls.clear();
+  for (; fouls_sent_ < fouls.size(); ++fouls_sent_) {
+    const auto& f = fouls[fouls_sent_];
+    g.new_fouls.push_back(protocol::MonitorFoul{f.index, static_cast<int>(f.type), f.side == Side::Left ? 1 : 2,
+                                                f.unum});
+  }
   if (full_state_requested_) monitor_->request_full_state();
   const bool full = monitor_->full_state_pending();
   const std::string message = monitor_->next_message(*world_);

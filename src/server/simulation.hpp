@@ -30,6 +30,7 @@
 #include "protocol/trainer.hpp"
 #include "referee/game_state.hpp"
 #include "referee/referee.hpp"
+#include "referee/rules.hpp"
 #include "robot/model.hpp"
 #include "server/fault_log.hpp"
 #include "server/hearing.hpp"
@@ -50,6 +51,7 @@ struct SimulationOptions {
   std::optional<sim::SimSpec> spec;         // default_sim_spec() when absent
   std::filesystem::path data_dir;           // robot models (KICKLAB_DATA_DIR when empty)
   std::size_t max_robots = 22;              // 11 a side
+  std::optional<referee::RefereeRules> rules;  // the referee's rules (rcssserver3d's defaults when absent)
   int monitor_interval = 2;                 // cycles between monitor frames (0.04 s)
 };
 
@@ -163,6 +165,7 @@ class Simulation {
   void remove_robot(Agent& a);
   void build_perceptions();
   std::vector<referee::BallTouch> ball_touches() const;  // robot-ball contacts of the last step
+  std::vector<referee::Player> referee_players() const;  // players with a robot that passed init
   void build_perception(Agent& a);
   void send_monitor();
   const sim::VisionScene& vision_scene();  // built once per cycle, when the first See needs it
@@ -183,6 +186,7 @@ class Simulation {
   std::optional<sim::VisionScene> vision_scene_;
   std::vector<Utterance> said_;  // this cycle's say messages
   std::array<int, 2> inits_per_team_{0, 0};
+  std::size_t fouls_sent_ = 0;  // referee fouls already written to the monitor stream
   std::optional<AgentId> selected_;
   double server_time_ = 0.0;
   std::uint64_t cycles_ = 0;

@@ -193,7 +193,8 @@ TEST_F(RefereeScene, NoOutWhileNobodyEverTouchedTheBall) {
 
 TEST_F(RefereeScene, KickOffWithoutATouchForFifteenSecondsIsADropBall) {
   trainer("(kickOff Left)");
-  EXPECT_EQ(run_while(PlayMode::KickOffLeft, 800), 751);  // 15 s counted from the mode's first cycle
+  // Strictly more than 15 s counted from the mode's first cycle (GetModeTime() > RuleDropBallTime).
+  EXPECT_EQ(run_while(PlayMode::KickOffLeft, 800), 752);
   EXPECT_EQ(mode(), PlayMode::PlayOn);
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "referee/fouls.hpp"
 #include "server/placement.hpp"
 #include "sim/spec.hpp"
 
@@ -84,7 +85,9 @@ TEST(Placement, InitPositionsWalkDownTheSideLineAndWrap) {
     lowest = std::min(lowest, p.torso.y());
   }
   EXPECT_LT(lowest, -8.0);
-  const auto out = server::outside_placement(Side::Left, 2, 3.0, spec);
-  EXPECT_DOUBLE_EQ(out.torso.x(), -3.0);
-  EXPECT_DOUBLE_EQ(out.torso.y(), -10.5);
+  // RepositionOutsidePos: the (repos) trainer command and the foul penalties (measured (3.6, -10.5, 1.0)).
+  const Eigen::Vector3d out =
+      referee::reposition_outside_position(spec, referee::RefereeRules{}, Side::Left, 2, {0.0, 3.0, 0.042});
+  EXPECT_DOUBLE_EQ(out.x(), -3.0);
+  EXPECT_DOUBLE_EQ(out.y(), -10.5);
 }

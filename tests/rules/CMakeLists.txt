@@ -1,0 +1,1 @@
+kicklab_test(rules DEPS kicklab_server)
