@@ -1,0 +1,336 @@
+// rcssserver3d's automatic fouls (rcssserver3d.md 6.7) through the whole simulation: players are put where a
+// foul happens with trainer commands, the cycles run, and the referee's foul records and the players' places
+// are checked. The charging geometry, which needs robots running into each other (the trainer cannot give a
+// robot speed), is checked on the rule itself with chosen positions and velocities.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+#include "referee/fouls.hpp"
+#include "scene.hpp"
+
+namespace kicklab::rules_test {
+namespace {
+
+using referee::Foul;
+using referee::FoulType;
+
+constexpr double kCycle = 0.02;
+
+ScenePlayer player(Side side, int unum, double beam_x, double beam_y) {
+  ScenePlayer p;
+  p.side = side;
+  p.unum = unum;
+  p.beam_x = beam_x;
+  p.beam_y = beam_y;
+  return p;
+}
+
+const std::vector<Foul>& fouls(Scene& s) { return s.sim().referee().fouls(); }
+
+// A trainer move with the torso at z = 0 sinks the robot into the ground; ODE throws it out and it lands
+// lying (measured: torso z 0.05 after 3 s). Done in BeforeKickOff, where no foul is counted.
+void lay_down(Scene& s, Side side, int unum, double x, double y) {
+  s.trainer(fmt::format("(agent (unum {})(team {})(move {} {} 0 0))", unum, team_word(side), x, y));
+  s.run(3.0);
+}
+
+// Cycles until the referee has recorded `count` fouls (or `seconds` ran out); the number of cycles run.
+std::optional<int> cycles_until_fouls(Scene& s, std::size_t count, double seconds) {
+  for (int i = 1; i <= std::lround(seconds / kCycle); ++i) {
+    s.run_cycles(1);
+    if (fouls(s).size() >= count) return i;
+  }
+  return std::nullopt;
+}
+
+// --- RepositionOutsidePos -----------------------------------------------------------------------------------
+
+TEST(FoulPlaces, OutsidePositionIsTheTrainersRepos) {
+  const sim::SimSpec spec = sim::default_sim_spec();
+  const referee::RefereeRules rules;
+  // 7.3: (repos (unum 1)(team Right)) measured (3.6, -10.5, 1.0) with the ball at the centre.
+  const Eigen::Vector3d r1 = referee::reposition_outside_position(spec, rules, Side::Right, 1, {0.0, 0.0, 0.042});
+  EXPECT_NEAR(r1.x(), 3.6, 1e-9);
+  EXPECT_NEAR(r1.y(), -10.5, 1e-9);
+  EXPECT_NEAR(r1.z(), 1.0, 1e-9);
+  // Left team on the negative side, the side line away from the ball, numbers above 7 past the centre.
+  const Eigen::Vector3d l3 = referee::reposition_outside_position(spec, rules, Side::Left, 3, {2.0, -1.0, 0.042});
+  EXPECT_NEAR(l3.x(), -2.4, 1e-9);
+  EXPECT_NEAR(l3.y(), 10.5, 1e-9);
+  const Eigen::Vector3d l9 = referee::reposition_outside_position(spec, rules, Side::Left, 9, {0.0, 4.0, 0.042});
+  EXPECT_NEAR(l9.x(), 1.2, 1e-9);
+  EXPECT_NEAR(l9.y(), -10.5, 1e-9);
+}
+
+
+// --- Incapable -------------------------------------------------------------------------------------------
+
+// A field player on the ground is called after GroundMaxTime = 15 s, held lifted for FoulHoldTime = 0.5 s
+// (z = 1 + 0.01 n) and then beamed to RepositionOutsidePos at z = AgentRadius.
+TEST(FoulIncapable, FieldPlayerOnTheGroundIsCalledAfter15sLiftedThenBeamedOut) {
+  Scene s({player(Side::Left, 2, -5.0, 1.0), player(Side::Right, 2, -5.0, 1.0)});
+  lay_down(s, Side::Left, 2, -5.0, 1.0);
+  const Eigen::Vector3d lying = s.torso(Side::Left, 2);
+  ASSERT_LT(lying.z(), 0.15) << "the robot did not end up lying";
+  ASSERT_GT(s.torso(Side::Right, 2).z(), 0.3);
+
+  s.play_mode(PlayMode::PlayOn);
+  s.run_cycles(1);  // the first cycle the referee counts
+  const double t0 = s.game().time();
+  ASSERT_TRUE(fouls(s).empty());
+  const auto cycles = cycles_until_fouls(s, 1, 16.0);
+  ASSERT_TRUE(cycles.has_value()) << "no foul within 16 s";
+  // On the ground for more than 750 cycles: the 751st counted cycle calls it (measured: exactly that).
+  EXPECT_NEAR(*cycles, 750, 1);
+  const Foul f = fouls(s).front();
+  EXPECT_EQ(f.index, 1);
+  EXPECT_EQ(f.type, FoulType::Incapable);
+  EXPECT_EQ(f.side, Side::Left);
+  EXPECT_EQ(f.unum, 2);
+  EXPECT_NEAR(f.game_time - t0, 15.0, kCycle + 1e-9);
+  // Lifted where it lay, a bit higher every cycle.
+  EXPECT_TRUE(s.sim().referee().foul_referee().penalised(Side::Left, 2));
+  const Eigen::Vector3d held = s.torso(Side::Left, 2);
+  EXPECT_NEAR(held.z(), 1.02, 0.005);
+  EXPECT_NEAR(held.x(), lying.x(), 0.1);
+  s.run_cycles(10);
+  EXPECT_NEAR(s.torso(Side::Left, 2).z(), 1.12, 0.005);
+  s.run_cycles(14);  // 24 cycles after the call: still held
+  EXPECT_GT(s.torso(Side::Left, 2).z(), 1.2);
+  EXPECT_TRUE(s.sim().referee().foul_referee().penalised(Side::Left, 2));
+  s.run_cycles(1);  // 0.5 s after the call: beamed to x = -0.6 (7 - 2), the side line away from the ball
+  const Eigen::Vector3d out = s.torso(Side::Left, 2);
+  EXPECT_NEAR(out.x(), -3.0, 1e-6);
+  EXPECT_NEAR(out.y(), s.ball_position().y() < 0.0 ? 10.5 : -10.5, 1e-6);
+  EXPECT_NEAR(out.z(), 0.4, 1e-6);
+  EXPECT_FALSE(s.sim().referee().foul_referee().penalised(Side::Left, 2));
+  // Lying off the field counts for nothing: no second foul.
+  s.run(16.0);
+  EXPECT_EQ(fouls(s).size(), 1u);
+  EXPECT_GT(s.torso(Side::Right, 2).z(), 0.3);
+}
+
+// The goalie (unum 1) may lie twice as long: GoalieGroundMaxTime = 30 s.
+TEST(FoulIncapable, GoalieOnTheGroundIsCalledAfter30s) {
+  Scene s({player(Side::Left, 5, -5.0, 0.0), player(Side::Right, 1, -9.0, 2.0)});
+  lay_down(s, Side::Right, 1, 9.0, -2.0);
+  ASSERT_LT(s.torso(Side::Right, 1).z(), 0.15);
+  s.play_mode(PlayMode::PlayOn);
+  s.run_cycles(1);
+  const double t0 = s.game().time();
+  const auto cycles = cycles_until_fouls(s, 1, 31.0);
+  ASSERT_TRUE(cycles.has_value()) << "no foul within 31 s";
+  EXPECT_NEAR(*cycles, 1500, 1);
+  EXPECT_NEAR(fouls(s).front().game_time - t0, 30.0, kCycle + 1e-9);
+  EXPECT_EQ(fouls(s).front().type, FoulType::Incapable);
+  EXPECT_EQ(fouls(s).front().side, Side::Right);
+  EXPECT_EQ(fouls(s).front().unum, 1);
+  s.run_cycles(25);
+  const Eigen::Vector3d out = s.torso(Side::Right, 1);
+  EXPECT_NEAR(out.x(), 3.6, 1e-6);  // +0.6 (7 - 1) for the right team
+  EXPECT_NEAR(std::abs(out.y()), 10.5, 1e-6);
+}
+
+// rcssserver3d resets every counter while the game is paused: lying 10 s, a pause, then lying again needs
+// the full 15 s.
+TEST(FoulIncapable, APauseResetsTheCounters) {
+  Scene s({player(Side::Left, 3, -4.0, -2.0)});
+  lay_down(s, Side::Left, 3, -4.0, -2.0);
+  ASSERT_LT(s.torso(Side::Left, 3).z(), 0.15);
+  s.play_mode(PlayMode::PlayOn);
+  s.run(10.0);
+  s.play_mode(PlayMode::BeforeKickOff);
+  s.run(0.5);
+  s.play_mode(PlayMode::PlayOn);
+  s.run_cycles(1);
+  ASSERT_LT(s.torso(Side::Left, 3).z(), 0.15);
+  const auto cycles = cycles_until_fouls(s, 1, 16.0);
+  ASSERT_TRUE(cycles.has_value());
+  EXPECT_NEAR(*cycles, 750, 1);
+}
+
+// --- Illegal defence ---------------------------------------------------------------------------------------
+
+// Four players in their own penalty area: the one that entered last (not the goalie) is moved just outside
+// it (edge + AgentRadius), the short way, here over the front line at x = -15 + 1.8 + 0.4.
+TEST(FoulIllegalDefence, FourthPlayerEnteringTheAreaIsMovedOut) {
+  Scene s({player(Side::Left, 1, -14.0, 0.0), player(Side::Left, 2, -10.0, -2.0), player(Side::Left, 3, -10.0, 2.0),
+           player(Side::Left, 4, -10.0, 0.0), player(Side::Right, 2, -5.0, 0.0)});
+  s.move(Side::Left, 1, -14.5, 0.0);
+  s.move(Side::Left, 2, -14.0, -2.0);
+  s.move(Side::Left, 3, -14.0, 2.0);
+  s.run(0.5);
+  s.play_mode(PlayMode::PlayOn);
+  s.run(0.5);
+  EXPECT_TRUE(fouls(s).empty());  // three inside is allowed
+  s.move(Side::Left, 4, -13.6, 0.1);
+  const auto cycles = cycles_until_fouls(s, 1, 0.2);
+  ASSERT_TRUE(cycles.has_value());
+  EXPECT_EQ(*cycles, 1);
+  EXPECT_EQ(fouls(s).front().type, FoulType::IllegalDefence);
+  EXPECT_EQ(fouls(s).front().side, Side::Left);
+  EXPECT_EQ(fouls(s).front().unum, 4);
+  const Eigen::Vector3d moved = s.torso(Side::Left, 4);
+  EXPECT_NEAR(moved.x(), -12.8, 0.01);
+  EXPECT_NEAR(moved.y(), 0.1, 0.02);
+  EXPECT_GT(moved.z(), 0.3);  // moved, not lifted
+  EXPECT_FALSE(s.sim().referee().foul_referee().penalised(Side::Left, 4));
+  EXPECT_NEAR(s.torso(Side::Left, 2).x(), -14.0, 0.02);
+  EXPECT_NEAR(s.torso(Side::Left, 3).x(), -14.0, 0.02);
+  s.run(1.0);
+  EXPECT_EQ(fouls(s).size(), 1u);
+}
+
+// When the goalie is the one that enters last, the field player fourth by distance to the own goal goes
+// (here number 2, the farthest), over the nearer side line at |y| = 3.0 + 0.4.
+TEST(FoulIllegalDefence, GoalieEnteringLastPushesOutTheFarthest) {
+  Scene s({player(Side::Left, 1, -10.0, -1.0), player(Side::Left, 2, -10.0, -2.0), player(Side::Left, 3, -10.0, 2.0),
+           player(Side::Left, 4, -10.0, 0.0), player(Side::Right, 2, -5.0, 0.0)});
+  s.move(Side::Left, 2, -14.4, -2.2);  // 2.28 m from the goal centre
+  s.move(Side::Left, 3, -14.5, 2.0);   // 2.06 m
+  s.move(Side::Left, 4, -13.5, 0.5);   // 1.58 m
+  s.run(0.5);
+  s.play_mode(PlayMode::PlayOn);
+  s.run(0.5);
+  EXPECT_TRUE(fouls(s).empty());
+  s.move(Side::Left, 1, -14.7, -0.6);
+  ASSERT_TRUE(cycles_until_fouls(s, 1, 0.2).has_value());
+  EXPECT_EQ(fouls(s).front().type, FoulType::IllegalDefence);
+  EXPECT_EQ(fouls(s).front().unum, 2);
+  EXPECT_NEAR(s.torso(Side::Left, 2).x(), -14.4, 0.02);
+  EXPECT_NEAR(s.torso(Side::Left, 2).y(), -3.4, 0.01);
+  EXPECT_NEAR(s.torso(Side::Left, 1).x(), -14.7, 0.02);  // the goalie stays
+  s.run(1.0);
+  EXPECT_EQ(fouls(s).size(), 1u);
+}
+
+// --- Touching ---------------------------------------------------------------------------------------------
+
+// Robots facing +y, 0.15 m apart front to back, keep touching while they stand (measured: in contact every
+// cycle). A third one joining a pair makes a group of 3 > MaxTouchGroupSize 2.
+TEST(FoulTouching, ThirdPlayerJoiningAPairIsPushedFromTheGroup) {
+  Scene s({player(Side::Left, 2, -6.0, 0.0), player(Side::Left, 3, -6.0, 2.0), player(Side::Left, 4, -6.0, 4.0),
+           player(Side::Right, 2, -5.0, 0.0)});
+  s.move(Side::Left, 2, -5.0, 0.0, 90.0);
+  s.move(Side::Left, 3, -5.0, 0.15, 90.0);
+  s.play_mode(PlayMode::PlayOn);
+  s.run(1.0);
+  EXPECT_TRUE(fouls(s).empty());  // two touching is allowed
+  s.move(Side::Left, 4, -5.0, 0.30, 90.0);
+  const auto cycles = cycles_until_fouls(s, 1, 0.2);
+  ASSERT_TRUE(cycles.has_value());
+  EXPECT_EQ(*cycles, 1);
+  EXPECT_EQ(fouls(s).front().type, FoulType::Touching);
+  EXPECT_EQ(fouls(s).front().side, Side::Left);
+  EXPECT_EQ(fouls(s).front().unum, 4);
+  // Pushed 0.4 m straight away from the group's centre (near the middle robot, y = 0.15).
+  const Eigen::Vector3d pushed = s.torso(Side::Left, 4);
+  EXPECT_NEAR(pushed.y(), 0.30 + 0.4, 0.03);
+  EXPECT_NEAR(pushed.x(), -5.0, 0.03);
+  EXPECT_GT(pushed.z(), 0.3);
+  EXPECT_NEAR(s.torso(Side::Left, 3).y(), 0.15, 0.03);
+  s.run(1.0);
+  EXPECT_EQ(fouls(s).size(), 1u);
+}
+
+// An opponent joining a pair: its team is the minority, so one of the pair goes (rcssserver3d's last
+// opponent in the group; here the left player with the higher connection order, number 3, at the far end).
+TEST(FoulTouching, OpponentJoiningAPairPushesOneOfThePair) {
+  Scene s({player(Side::Left, 2, -6.0, 0.0), player(Side::Left, 3, -6.0, 2.0), player(Side::Right, 2, -5.0, 0.0)});
+  s.move(Side::Left, 3, -5.0, 0.0, 90.0);
+  s.move(Side::Left, 2, -5.0, 0.15, 90.0);
+  s.play_mode(PlayMode::PlayOn);
+  s.run(1.0);
+  EXPECT_TRUE(fouls(s).empty());
+  s.move(Side::Right, 2, -5.0, 0.30, 90.0);
+  ASSERT_TRUE(cycles_until_fouls(s, 1, 0.2).has_value());
+  EXPECT_EQ(fouls(s).front().type, FoulType::Touching);
+  EXPECT_EQ(fouls(s).front().side, Side::Left);
+  EXPECT_EQ(fouls(s).front().unum, 3);
+  EXPECT_NEAR(s.torso(Side::Left, 3).y(), 0.0 - 0.4, 0.03);
+  EXPECT_NEAR(s.torso(Side::Right, 2).y(), 0.30, 0.03);
+}
+
+// Two opponents standing in contact: no touching foul (2 is allowed) and no charging (nobody moves).
+TEST(FoulTouching, TwoStandingOpponentsInContactAreNoFoul) {
+  Scene s({player(Side::Left, 2, -6.0, 0.0), player(Side::Right, 2, -6.0, 0.0)});
+  s.move(Side::Left, 2, -5.0, 0.0, 90.0);
+  s.move(Side::Right, 2, -5.0, 0.15, 90.0);
+  s.play_mode(PlayMode::PlayOn);
+  int touching = 0;
+  for (int i = 0; i < 100; ++i) {
+    s.run_cycles(1);
+    for (const auto& c : s.sim().world().contacts()) {
+      if (c.other == sim::ContactEvent::Other::Robot) {
+        ++touching;
+        break;
+      }
+    }
+  }
+  EXPECT_GT(touching, 90);  // the scene does what it is meant to
+  EXPECT_TRUE(fouls(s).empty());
+}
+
+// --- Charging (the rule's geometry) ---------------------------------------------------------------------
+
+struct PairSpec {
+  Eigen::Vector2d a, va, b, vb, ball;
+};
+
+referee::ChargingVerdict judge(const PairSpec& p) {
+  referee::ChargingPair pair;
+  pair.position = {p.a, p.b};
+  pair.velocity = {p.va, p.vb};
+  pair.contact = (p.a + p.b) / 2.0;
+  pair.ball = p.ball;
+  return referee::judge_charging(referee::RefereeRules{}, pair);
+}
+
+TEST(FoulCharging, FarFromTheBallTheOneRunningInCharges) {
+  const Eigen::Vector2d ball(10.0, 0.0);
+  // 0.6 m/s straight at a standing opponent: charging (>= 0.4 m/s, towards the contact >= 0.2 m/s).
+  auto v = judge({{0.0, 0.0}, {0.6, 0.0}, {0.25, 0.0}, {0.0, 0.0}, ball});
+  EXPECT_TRUE(v.charging[0]);
+  EXPECT_FALSE(v.charging[1]);
+  EXPECT_FALSE(v.called_off);
+  // Too slow: 0.3 m/s.
+  v = judge({{0.0, 0.0}, {0.3, 0.0}, {0.25, 0.0}, {0.0, 0.0}, ball});
+  EXPECT_FALSE(v.charging[0]);
+  // Fast but passing by (moving across the line to the opponent): no speed towards the contact.
+  v = judge({{0.0, 0.0}, {0.0, 0.6}, {0.25, 0.0}, {0.0, 0.0}, ball});
+  EXPECT_FALSE(v.charging[0]);
+  // 0.45 m/s at 60 degrees off: 0.225 towards the contact, still charging; at 70 degrees (0.15) not.
+  v = judge({{0.0, 0.0}, {0.45 * std::cos(std::numbers::pi / 3), 0.45 * std::sin(std::numbers::pi / 3)}, {0.25, 0.0}, {0.0, 0.0}, ball});
+  EXPECT_TRUE(v.charging[0]);
+  const double a70 = 70.0 * std::numbers::pi / 180.0;
+  v = judge({{0.0, 0.0}, {0.45 * std::cos(a70), 0.45 * std::sin(a70)}, {0.25, 0.0}, {0.0, 0.0}, ball});
+  EXPECT_FALSE(v.charging[0]);
+  // Both running into each other: called off.
+  v = judge({{0.0, 0.0}, {0.6, 0.0}, {0.25, 0.0}, {-0.6, 0.0}, ball});
+  EXPECT_TRUE(v.charging[0] && v.charging[1]);
+  EXPECT_TRUE(v.called_off);
+}
+
+TEST(FoulCharging, NearTheBallPlayingTheBallIsNoCharge) {
+  // A runs for the ball straight ahead, B stands beside the path, farther from the ball: no charge.
+  auto v = judge({{0.0, 0.0}, {0.6, 0.0}, {0.1, 0.3}, {0.0, 0.0}, {0.3, 0.0}});
+  EXPECT_FALSE(v.charging[0]);
+  EXPECT_FALSE(v.charging[1]);
+  // A runs at B with the ball off to the side (45 degrees): charging.
+  v = judge({{0.0, 0.0}, {0.6, 0.0}, {0.25, 0.0}, {0.0, 0.0}, {0.5, 0.5}});
+  EXPECT_TRUE(v.charging[0]);
+  // A runs through B towards the ball behind B: B is nearer the ball, A charges.
+  v = judge({{0.0, 0.0}, {0.6, 0.0}, {0.25, 0.0}, {0.0, 0.0}, {0.8, 0.0}});
+  EXPECT_TRUE(v.charging[0]);
+  EXPECT_FALSE(v.charging[1]);
+  EXPECT_FALSE(v.called_off);
+  // The contact within 0.1 m of the ball: called off.
+  v = judge({{0.0, 0.0}, {0.6, 0.0}, {0.25, 0.0}, {0.0, 0.0}, {0.17, 0.0}});
+  EXPECT_TRUE(v.called_off);
+}
+
+}  // namespace
+}  // namespace kicklab::rules_test
