@@ -48,6 +48,12 @@ struct RefereeRules {
   double goalie_not_standing_max_time = 60.0;  // GoalieNotStandingMaxTime
   double goalie_ground_max_time = 30.0;       // GoalieGroundMaxTime
   double foul_hold_time = 0.5;                // FoulHoldTime: a penalised robot is held lifted this long
+  // Crowding (FT_Crowding): while an opponent is within min_opp_distance of the ball, a team's second and
+  // third closest players must keep min_2pl_distance / min_3pl_distance from it. All 0 in rcssserver3d 0.7.3
+  // ("Turning off crowding for 2017"), i.e. off; the 2010-2016 values were 0.8 / 0.4 / 1.0.
+  double min_opp_distance = 0.0;  // MinOppDistance
+  double min_2pl_distance = 0.0;  // Min2PlDistance
+  double min_3pl_distance = 0.0;  // Min3PlDistance
   int max_players_inside_own_area = 3;        // MaxPlayersInsideOwnArea
   bool illegal_defence_beam_penalty = false;  // IllegalDefenseBeamPenalty
   int max_touch_group_size = 2;               // MaxTouchGroupSize
