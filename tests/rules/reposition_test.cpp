@@ -51,9 +51,13 @@ ScenePlayer standing(Side side, int unum, double beam_x, double beam_y) {
 
 std::unique_ptr<Scene> scene_with(const std::vector<Placed>& placed, const Eigen::Vector2d& ball) {
   std::vector<ScenePlayer> players;
-  for (std::size_t i = 0; i < placed.size(); ++i) {
-    // Beams far apart on each team's own side; the trainer moves them afterwards.
-    players.push_back(standing(placed[i].side, placed[i].unum, -14.0 + 1.2 * static_cast<double>(i), -9.0));
+  int per_team[2] = {0, 0};
+  for (const auto& p : placed) {
+    // Beams 1.2 m apart along each team's own side; the trainer moves them afterwards.
+    const int k = per_team[p.side == Side::Left ? 0 : 1]++;
+    players.push_back(standing(p.side, p.unum, -14.0 + 1.2 * k, -9.0));
+    // Up to five of type 0, then the other types in turn (a full team must mix types, 2.5).
+    players.back().type = k < 5 ? 0 : 1 + (k - 5) % 4;
   }
   auto s = std::make_unique<Scene>(players);
   s->play_mode(PlayMode::PlayOn);
@@ -315,6 +319,26 @@ TEST(Reposition, SafeRepositionNeverPutsPlayersOntoOneAnother) {
   }
   expect_apart(*s);
   EXPECT_EQ(rep.clear_for_kick_off(s->sim().world(), players_of(*s), Side::Left), 0);
+}
+
+TEST(Reposition, AWholeTeamInTheWrongHalfIsSpreadOverItsOwn) {
+  std::vector<Placed> placed;
+  for (int unum = 1; unum <= 11; ++unum) {
+    placed.push_back({Side::Left, unum, -2.0 - unum, 5.0});
+    placed.push_back({Side::Right, unum, -0.5 - unum, unum % 2 == 0 ? 0.5 : -0.5});
+  }
+  auto s = scene_with(placed, {0.0, 0.0});
+  ASSERT_EQ(players_of(*s).size(), 22u);
+  Repositioner rep(s->sim().spec(), kRules, 5);
+  EXPECT_EQ(rep.clear_for_kick_off(s->sim().world(), players_of(*s), Side::Left), 11);
+  for (int unum = 1; unum <= 11; ++unum) {
+    const auto f = rect(*s, Side::Right, unum);
+    EXPECT_GE(f.min.x(), 0.0) << unum;
+    EXPECT_GE(distance_to(f, Eigen::Vector2d::Zero()), kRules.centre_circle_radius) << unum;
+    EXPECT_LE(std::abs(f.centre.x()), 15.0);
+    EXPECT_LE(std::abs(f.centre.y()), 10.0);
+  }
+  expect_apart(*s);
 }
 
 TEST(Reposition, SameSeedSamePlacesOtherSeedOtherPlaces) {
