@@ -51,6 +51,17 @@ struct Groups {
   }
 };
 
+// SimpleOrder's rank of `unum` by `dist` (1 = nearest); of equal distances the lower number ranks farther.
+int simple_rank(const std::map<int, double>& dist, int unum) {
+  int rank = 1;
+  const double d = dist.at(unum);
+  for (const auto& [u, du] : dist) {
+    if (u < unum && du < d) ++rank;
+    if (u > unum && du <= d) ++rank;
+  }
+  return rank;
+}
+
 }  // namespace
 
 Eigen::Vector3d reposition_outside_position(const sim::SimSpec& spec, const RefereeRules& /*rules*/, Side side,
@@ -108,7 +119,7 @@ bool FoulReferee::penalised(Side side, int unum) const {
   const auto it = records_.find({static_cast<int>(side), unum});
   if (it == records_.end() || !it->second.foul) return false;
   const FoulType t = *it->second.foul;
-  return t == FoulType::Incapable || t == FoulType::Charging ||
+  return t == FoulType::Incapable || t == FoulType::Charging || t == FoulType::Crowding ||
          (t == FoulType::IllegalDefence && rules_.illegal_defence_beam_penalty) ||
          (t == FoulType::Touching && rules_.touching_foul_beam_penalty);
 }
@@ -123,6 +134,11 @@ FoulReferee::PlayerRecord FoulReferee::fresh_record() const {
   r.velocities.assign(static_cast<std::size_t>(std::max(rules_.charging_velocity_cycles, 1)),
                       Eigen::Vector2d::Zero());
   return r;
+}
+
+void FoulReferee::moved(Side side, int unum) {
+  const auto it = records_.find({static_cast<int>(side), unum});
+  if (it != records_.end()) it->second.since_moved = 0;
 }
 
 bool FoulReferee::enforceable(const PlayerRecord& r) const {
@@ -284,43 +300,53 @@ void FoulReferee::analyse_charging(const sim::World& world, const std::vector<Pl
   }
 }
 
-void FoulReferee::analyse_positions(Side team, const std::vector<Player>& players, const sim::World& world) {
+void FoulReferee::analyse_positions(Side team, const GameState& game, const std::vector<Player>& players,
+                                    const sim::World& world) {
   const double dt = spec_.physics.cycle;
   const Eigen::Vector2d own_goal(team == Side::Right ? spec_.field.length / 2.0 : -spec_.field.length / 2.0, 0.0);
+  const Eigen::Vector2d ball = xy(world.ball_position());
   int inside = 0;
-  // Distance to the own goal of every player not under a foul (the goalie in its area counts as 0), for
-  // "the one the goalie pushed out": rank max+1 by that distance (SimpleOrder: ties rank the lower number
-  // farther).
-  std::map<int, double> goal_dist;
+  // Distances of every player not under a foul to the ball and to the own goal (the goalie in its area
+  // counts as 0 there), for crowding (2nd/3rd nearest the ball) and for "the one the goalie pushed out"
+  // (rank max+1 by distance to the goal).
+  std::map<int, double> ball_dist, goal_dist;
+  double closest_opponent = 1000.0;  // rcssserver3d's "nobody" distance
   const PlayerRecord* goalie = nullptr;
   for (const auto& p : players) {
-    if (p.side != team) continue;
+    const Eigen::Vector2d pos = xy(world.torso_pose(p.robot).translation());
+    if (p.side != team) {
+      closest_opponent = std::min(closest_opponent, (pos - ball).norm());
+      continue;
+    }
     const PlayerRecord& r = records_.at(key(p));
     if (p.unum == 1) goalie = &r;
     if (enforceable(r)) continue;
     if (r.inside_area) ++inside;
-    goal_dist[p.unum] =
-        p.unum == 1 && r.inside_area ? 0.0 : (xy(world.torso_pose(p.robot).translation()) - own_goal).norm();
+    ball_dist[p.unum] = (pos - ball).norm();
+    goal_dist[p.unum] = p.unum == 1 && r.inside_area ? 0.0 : (pos - own_goal).norm();
   }
-  const auto rank = [&](int unum) {
-    int rk = 1;
-    const double d = goal_dist.at(unum);
-    for (const auto& [u, du] : goal_dist) {
-      if (u < unum && du < d) ++rk;
-      if (u > unum && du <= d) ++rk;
-    }
-    return rk;
-  };
   const bool goalie_entered = goalie != nullptr && !goalie->prev_inside_area && goalie->inside_area;
   const int max_inside = rules_.max_players_inside_own_area;
+  // At its own kick-off a team may crowd the ball.
+  const PlayMode mode = game.play_mode();
+  const bool check_crowding = !((mode == PlayMode::KickOffLeft && team == Side::Left) ||
+                                (mode == PlayMode::KickOffRight && team == Side::Right));
+  const bool opponent_at_ball = closest_opponent < rules_.min_opp_distance;
 
   for (const auto& p : players) {
     if (p.side != team) continue;
     PlayerRecord& r = records_.at(key(p));
     if (enforceable(r)) continue;
     const bool field_player = p.unum != 1;
-    if (inside > max_inside && field_player && r.inside_area &&
-        (!r.prev_inside_area || (goalie_entered && rank(p.unum) == max_inside + 1))) {
+    const bool crowd_check = check_crowding && field_player && opponent_at_ball;
+    if (crowd_check && ball_dist.at(p.unum) <= rules_.min_3pl_distance + 0.01 &&
+        simple_rank(ball_dist, p.unum) == 3) {
+      call(r, FoulType::Crowding);
+    } else if (crowd_check && ball_dist.at(p.unum) <= rules_.min_2pl_distance + 0.01 &&
+               simple_rank(ball_dist, p.unum) == 2) {
+      call(r, FoulType::Crowding);
+    } else if (inside > max_inside && field_player && r.inside_area &&
+               (!r.prev_inside_area || (goalie_entered && simple_rank(goal_dist, p.unum) == max_inside + 1))) {
       call(r, FoulType::IllegalDefence);
       --inside;
     } else if (field_player && (r.ground > rules_.ground_max_time / dt ||
@@ -497,8 +523,8 @@ void FoulReferee::update(const GameState& game, sim::World& world, const std::ve
     for (const std::size_t m : groups[g]) group_of[m] = g;
   }
   analyse_charging(world, players, groups, group_of);
-  analyse_positions(Side::Left, players, world);
-  analyse_positions(Side::Right, players, world);
+  analyse_positions(Side::Left, game, players, world);
+  analyse_positions(Side::Right, game, players, world);
   analyse_touch_groups(Side::Left, players, world, groups, group_of);
   analyse_touch_groups(Side::Right, players, world, groups, group_of);
 

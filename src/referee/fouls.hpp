@@ -4,8 +4,8 @@
 // the penalties rcssserver3d applies (lifted for foul_hold_time, then beamed to RepositionOutsidePos; or
 // moved out of the area / pushed from the group). Counters are per player and per cycle. Every enforced
 // foul is recorded (the monitor sends them as (foul <index> <type> <team 1|2> <unum>)).
-// Crowding is off in rcssserver3d 0.7.3 (all its distances 0) and self-collision freezes joints rather
-// than moving players; neither is here.
+// Crowding is here but off with rcssserver3d 0.7.3's values (all its distances 0). Self-collision freezes
+// joints rather than moving players and is not here.
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
@@ -84,6 +84,9 @@ class FoulReferee {
   const std::vector<Foul>& fouls() const { return fouls_; }
   // True while the player is being held after a foul (lifted, waiting to be beamed out).
   bool penalised(protocol::Side side, int unum) const;
+  // The Referee moved this player (a restart's repositioning): like rcssserver3d's MoveAgent, that exempts it
+  // from charging for charging_moved_exempt_time. The foul referee's own moves count by themselves.
+  void moved(protocol::Side side, int unum);
 
  private:
   // rcssserver3d's per-player counters (playerGround, playerNotStanding, ... in soccerruleaspect.cpp), in
@@ -118,7 +121,8 @@ class FoulReferee {
   void analyse_charging(const sim::World& world, const std::vector<Player>& players,
                         const std::vector<std::vector<std::size_t>>& groups,
                         const std::vector<std::size_t>& group_of);
-  void analyse_positions(protocol::Side team, const std::vector<Player>& players, const sim::World& world);
+  void analyse_positions(protocol::Side team, const GameState& game, const std::vector<Player>& players,
+                         const sim::World& world);
   void analyse_touch_groups(protocol::Side team, const std::vector<Player>& players, const sim::World& world,
                             std::vector<std::vector<std::size_t>>& groups,
                             const std::vector<std::size_t>& group_of);

@@ -152,6 +152,24 @@ TEST(FoulIncapable, APauseResetsTheCounters) {
   EXPECT_NEAR(*cycles, 750, 1);
 }
 
+// Sitting (torso between 0.15 and 0.25) is "not standing" but not "on the ground": NotStandingMaxTime = 30 s.
+TEST(FoulIncapable, SittingFieldPlayerIsCalledAfter30s) {
+  Scene s({player(Side::Left, 4, -6.0, 2.0)});
+  // A sunk move at z = 0.02 lands the robot sitting (measured: torso z 0.19).
+  s.trainer("(agent (unum 4)(team Left)(move -6 2 0.02 0))");
+  s.run(3.0);
+  const double z = s.torso(Side::Left, 4).z();
+  ASSERT_GE(z, 0.15);
+  ASSERT_LT(z, 0.25);
+  s.play_mode(PlayMode::PlayOn);
+  s.run_cycles(1);
+  const auto cycles = cycles_until_fouls(s, 1, 31.0);
+  ASSERT_TRUE(cycles.has_value()) << "no foul within 31 s";
+  EXPECT_NEAR(*cycles, 1500, 1);
+  EXPECT_EQ(fouls(s).front().type, FoulType::Incapable);
+  EXPECT_EQ(fouls(s).front().unum, 4);
+}
+
 // --- Illegal defence ---------------------------------------------------------------------------------------
 
 // Four players in their own penalty area: the one that entered last (not the goalie) is moved just outside
@@ -272,6 +290,62 @@ TEST(FoulTouching, TwoStandingOpponentsInContactAreNoFoul) {
   }
   EXPECT_GT(touching, 90);  // the scene does what it is meant to
   EXPECT_TRUE(fouls(s).empty());
+}
+
+// --- Crowding (off in 0.7.3; driven here with the 2010-2016 values) ---------------------------------------
+
+std::vector<referee::Player> referee_players(Scene& s) {
+  std::vector<referee::Player> out;
+  for (const auto& a : s.sim().agents()) {
+    if (a.robot) out.push_back(referee::Player{a.side, a.unum, *a.robot, a.robot_type});
+  }
+  return out;
+}
+
+// While an opponent is within MinOppDistance 0.8 of the ball, a team's second nearest must keep 0.4 m and
+// its third nearest 1.0 m from it; the nearest may stay. The kick-off team is exempt at its kick-off.
+// rcssserver3d 0.7.3 (all three distances 0) calls nothing here.
+TEST(FoulCrowding, SecondAndThirdNearestTooCloseToTheBallWhenAnOpponentIsThere) {
+  Scene s({player(Side::Left, 2, -6.0, 0.0), player(Side::Left, 3, -6.0, 2.0), player(Side::Left, 4, -6.0, 4.0),
+           player(Side::Right, 2, -6.0, 0.0)});
+  s.move(Side::Left, 2, -0.3, 0.0);   // nearest the ball at the centre
+  s.move(Side::Left, 3, 0.0, -0.38);  // second, 0.38 <= 0.4
+  s.move(Side::Left, 4, 0.0, 0.9);    // third, 0.9 <= 1.0
+  s.move(Side::Right, 2, 0.6, 0.0, 180.0);
+  s.play_mode(PlayMode::PlayOn);
+  s.run(0.5);
+  ASSERT_TRUE(fouls(s).empty());  // the simulation's own referee (0.7.3 values) calls nothing
+
+  referee::RefereeRules rules;
+  rules.min_opp_distance = 0.8;
+  rules.min_2pl_distance = 0.4;
+  rules.min_3pl_distance = 1.0;
+  referee::FoulReferee off(s.sim().spec(), referee::RefereeRules{});
+  referee::FoulReferee on(s.sim().spec(), rules);
+  referee::GameState kick_off;
+  kick_off.set_play_mode(PlayMode::KickOffLeft);
+  for (int i = 0; i < 10; ++i) {
+    s.run_cycles(1);
+    on.update(kick_off, s.sim().world(), referee_players(s), {});
+    off.update(kick_off, s.sim().world(), referee_players(s), {});
+  }
+  EXPECT_TRUE(on.fouls().empty());  // the left team kicks off
+
+  referee::GameState play_on;
+  play_on.set_play_mode(PlayMode::PlayOn);
+  s.run_cycles(1);
+  on.update(play_on, s.sim().world(), referee_players(s), {});
+  off.update(play_on, s.sim().world(), referee_players(s), {});
+  EXPECT_TRUE(off.fouls().empty());
+  ASSERT_EQ(on.fouls().size(), 2u);
+  EXPECT_EQ(on.fouls()[0].type, FoulType::Crowding);
+  EXPECT_EQ(on.fouls()[0].unum, 3);
+  EXPECT_EQ(on.fouls()[1].type, FoulType::Crowding);
+  EXPECT_EQ(on.fouls()[1].unum, 4);
+  EXPECT_EQ(on.fouls()[1].index, 2);
+  EXPECT_TRUE(on.penalised(Side::Left, 3));  // held and beamed like a fallen player
+  EXPECT_FALSE(on.penalised(Side::Left, 2));
+  EXPECT_GT(s.torso(Side::Left, 3).z(), 1.0);
 }
 
 // --- Charging (the rule's geometry) ---------------------------------------------------------------------
