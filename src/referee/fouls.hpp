@@ -2,8 +2,9 @@
 // rcssserver3d's automatic foul referee (soccerruleaspect.cpp; rcssserver3d.md 6.7): fallen ("incapable")
 // players, illegal defence (too many players in the own penalty area), touching groups and charging, with
 // the penalties rcssserver3d applies (lifted for foul_hold_time, then beamed to RepositionOutsidePos; or
-// moved out of the area / pushed from the group). Counters are per player and per cycle. Every enforced
-// foul is recorded (the monitor sends them as (foul <index> <type> <team 1|2> <unum>)).
+// moved out of the area / pushed from the group). Counters are per player and per cycle. Every foul is
+// recorded once, in the cycle it is called (the monitor sends them as (foul <index> <type> <team 1|2>
+// <unum>)); the older soccerruleaspect.cpp appends the same foul again in every cycle of its hold.
 // Crowding is here but off with rcssserver3d 0.7.3's values (all its distances 0). Self-collision freezes
 // joints rather than moving players and is not here.
 #include <Eigen/Core>
@@ -92,7 +93,7 @@ class FoulReferee {
   // rcssserver3d's per-player counters (playerGround, playerNotStanding, ... in soccerruleaspect.cpp), in
   // cycles. A fresh record is what ResetFoulCounterPlayer leaves.
   struct PlayerRecord {
-    int ground = 0;        // consecutive-ish cycles with the torso below on_ground_height (reset by standing)
+    int ground = 0;        // cycles below on_ground_height since the torso was last at standing height
     int not_standing = 0;  // cycles below not_standing_height, reset after standing stand_reset_time
     int standing = 0;      // consecutive cycles at or above not_standing_height
     bool inside_area = false;  // in the own penalty area this cycle (players under a foul do not count)
