@@ -72,7 +72,27 @@ constexpr double kKickDuration = 0.1;
 }  // namespace
 
 Referee::Referee(const sim::SimSpec& spec, RefereeRules rules, std::uint64_t seed)
-    : spec_(spec), rules_(rules), repositioner_(spec, rules, seed), fouls_(spec, rules) {}
+    : spec_(spec), rules_(rules), repositioner_(spec, rules, seed), fouls_(spec, rules), self_collisions_(rules) {}
+
+bool Referee::joint_frozen(Side side, int unum, std::size_t joint) const {
+  return self_collisions_.joint_frozen(side, unum, joint, now_);
+}
+
+std::vector<std::size_t> Referee::frozen_joints(Side side, int unum) const {
+  return self_collisions_.frozen_joints(side, unum, now_);
+}
+
+void Referee::collect_fouls() {
+  auto take = [&](const std::vector<Foul>& from, std::size_t& seen) {
+    for (; seen < from.size(); ++seen) {
+      Foul f = from[seen];
+      f.index = static_cast<int>(all_fouls_.size()) + 1;
+      all_fouls_.push_back(f);
+    }
+  };
+  take(fouls_.fouls(), foul_fouls_seen_);
+  take(self_collisions_.fouls(), self_fouls_seen_);
+}
 
 void Referee::change(GameState& game, PlayMode m) {
   game.set_play_mode(m);
@@ -246,6 +266,8 @@ void Referee::update(GameState& game, sim::World& world, const std::vector<Playe
     std::vector<std::pair<Side, int>> touchers;
     for (const auto& t : touches) touchers.emplace_back(t.side, t.unum);
     fouls_.update(game, world, players, touchers);
+    self_collisions_.update(now_, game, world, players);
+    collect_fouls();
   }
   ball = world.ball_position();
   const bool in_field = std::abs(ball.x()) < half_length + r && std::abs(ball.y()) < half_width + r;

@@ -7,7 +7,8 @@
 //     the first touch), the taker's double touch (an indirect free kick for the other team), the drop ball
 //     after 15 s without a touch, and pass mode;
 //   - the player moves around restarts (reposition.hpp);
-//   - the fouls while the game runs (fouls.hpp).
+//   - the fouls while the game runs (fouls.hpp), self-collisions with their joint freezes included
+//     (self_collision.hpp).
 // The Referee owns the rule state; GameState holds what everyone may read (mode, clock, score, teams).
 #include <cstdint>
 #include <optional>
@@ -19,6 +20,7 @@
 #include "referee/player.hpp"
 #include "referee/reposition.hpp"
 #include "referee/rules.hpp"
+#include "referee/self_collision.hpp"
 #include "sim/spec.hpp"
 #include "sim/world.hpp"
 
@@ -65,8 +67,14 @@ class Referee {
   // Seconds the current play mode has lasted, as the referee counts it (one cycle per update).
   double mode_time() const { return mode_time_; }
   const std::vector<GoalRecord>& goals() const { return goals_; }
-  const std::vector<Foul>& fouls() const { return fouls_.fouls(); }
+  // Every foul called (FoulReferee's and self-collisions), in call order, indexed 1, 2, ... across both.
+  const std::vector<Foul>& fouls() const { return all_fouls_; }
   const FoulReferee& foul_referee() const { return fouls_; }
+  const SelfCollisionReferee& self_collision_referee() const { return self_collisions_; }
+  // Whether a self-collision holds the player's joint (index into its model's joints) at 0 rad/s now; the
+  // server drops the effector commands of frozen joints.
+  bool joint_frozen(protocol::Side side, int unum, std::size_t joint) const;
+  std::vector<std::size_t> frozen_joints(protocol::Side side, int unum) const;
   // Seconds left in which `side` cannot score after its pass mode (nullopt when no wait is running).
   std::optional<double> pass_score_wait(protocol::Side side) const;
 
@@ -85,6 +93,7 @@ class Referee {
   };
 
   void change(GameState& game, PlayMode m);
+  void collect_fouls();  // appends the foul referees' new fouls to all_fouls_
   void place_ball(sim::World& world, const Eigen::Vector3d& p);
   void note_touches(GameState& game, const sim::World& world, const std::vector<BallTouch>& touches);
   bool check_taker_double_touch(GameState& game);
@@ -102,6 +111,10 @@ class Referee {
   RefereeRules rules_;
   Repositioner repositioner_;
   FoulReferee fouls_;
+  SelfCollisionReferee self_collisions_;
+  std::vector<Foul> all_fouls_;       // fouls_'s and self_collisions_'s, renumbered in call order
+  std::size_t foul_fouls_seen_ = 0;   // fouls_.fouls() already in all_fouls_
+  std::size_t self_fouls_seen_ = 0;   // self_collisions_.fouls() already in all_fouls_
   double now_ = 0.0;  // seconds of referee updates (the game clock stops in some modes; this does not)
   BallTouch last_touch_;
   double last_touch_time_ = -1.0;

@@ -72,6 +72,13 @@ struct RefereeRules {
   int charging_velocity_cycles = 3;                 // velocities averaged over this many cycles
   double charging_moved_exempt_time = 1.0;  // no charging within this of a referee move (hard-coded 1 s)
   double fallen_side_margin = 0.1;  // fallen counters run only while |y| < width/2 + this (hard-coded)
+  // Self-collision (FT_SelfCollision; referee/self_collision.hpp): two box colliders of one robot collide
+  // when they overlap by at least the tolerance along every separating axis; the joints the boxes list are
+  // then held at 0 rad/s for the frozen time and cannot be frozen again for the thaw time after that.
+  bool foul_on_self_collisions = true;           // FoulOnSelfCollisions
+  double self_collision_tolerance = 0.04;        // SelfCollisionsTolerance, m
+  double self_collision_joint_frozen_time = 1.0;  // SelfCollisionJointFrozenTime, s
+  double self_collision_joint_thaw_time = 2.0;    // SelfCollisionJointThawTime, s
 
   // --- team composition (3.4, 2.5)
   int max_robot_type_count = 7;     // MaxRobotTypeCount
