@@ -1,19 +1,30 @@
 // `kicklab bench sim`: the simulator's speed (issue 2, "Speed"): cycles per second for 1 and 22 standing
 // Naos, in-process and over TCP in sync mode, exact and fast physics, the share of time inside ODE, against
 // real time, rcssserver3d's measured speed and the issue's targets. `make bench` runs it with --json.
+// `kicklab bench match`: the wall time of one full game (issue 3, "Speed"): 22 in-process robots of
+// kicklab's own team, 2 x 300 s, one thread; with --jobs 2 also two such games at once (separate processes)
+// to show whether a second core doubles the throughput.
 #include <fmt/format.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
+#include <thread>
 
 #include "apps/commands.hpp"
 #include "bench/scenarios/sim_bench.hpp"
+#include "match/games.hpp"
+#include "match/match.hpp"
 
 namespace kicklab::apps {
 
@@ -55,6 +66,123 @@ int run_bench_sim(const BenchSimArgs& a) {
   return 0;  // a benchmark reports; missing a target is not a failure of the command
 }
 
+// The build type is a compile definition of the bench library only; NDEBUG tells what matters here: a
+// build with assertions on is no measurement.
+#ifdef NDEBUG
+constexpr const char* kKicklabBuild = "optimized (NDEBUG)";
+#else
+constexpr const char* kKicklabBuild = "debug (assertions on: no measurement)";
+#endif
+
+struct BenchMatchArgs {
+  bool json = false;
+  std::string physics = "exact";
+  double half_time = 300.0;
+  int jobs = 1;
+  std::uint64_t seed = 1;
+  std::string team = "stand";  // kicklab's own team (later issues add playing strategies)
+};
+
+// The issue's targets for a full game: 240 s exact (2.5x real time), 60 s fast (10x).
+double target_wall_s(const std::string& physics, double game_s) {
+  return game_s / (physics == "fast" ? 10.0 : 2.5);
+}
+
+// CPU seconds of this process (the game is single-threaded) and of its waited-for children: on a machine
+// shared with other work these say what the game costs when wall time says how long it took.
+double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+double children_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  const auto sec = [](const timeval& v) { return static_cast<double>(v.tv_sec) + 1e-6 * static_cast<double>(v.tv_usec); };
+  return sec(u.ru_utime) + sec(u.ru_stime);
+}
+
+int run_bench_match(const BenchMatchArgs& a) {
+  auto log = spdlog::stderr_color_mt("bench");
+  log->set_level(spdlog::level::warn);
+  spdlog::set_default_logger(log);
+  const bool progress = isatty(STDERR_FILENO) != 0;
+
+  match::MatchConfig c;
+  c.left.strategy = a.team;
+  c.right.strategy = a.team;
+  c.seed = a.seed;
+  c.physics = a.physics == "fast" ? sim::PhysicsMode::Fast : sim::PhysicsMode::Exact;
+  c.rules.half_time = a.half_time;
+  c.progress = progress;
+  if (progress) std::fprintf(stderr, "one game, %s physics, 2 x %g s ...\n", a.physics.c_str(), a.half_time);
+  const double cpu0 = process_cpu_s();
+  const match::MatchResult r = match::play_match(c);
+  const double cpu = process_cpu_s() - cpu0;
+  const double ratio = r.wall_s > 0.0 ? r.game_time / r.wall_s : 0.0;
+
+  nlohmann::json j;
+  j["physics"] = a.physics;
+  j["team"] = a.team;
+  j["robots"] = 2 * c.left.players;
+  j["half_time_s"] = a.half_time;
+  j["game_time_s"] = r.game_time;
+  j["cycles"] = r.cycles;
+  j["completed"] = r.completed;
+  j["game_wall_s"] = r.wall_s;
+  j["realtime_ratio"] = ratio;
+  j["cycles_per_second"] = r.wall_s > 0.0 ? static_cast<double>(r.cycles) / r.wall_s : 0.0;
+  j["game_cpu_s"] = cpu;
+  j["realtime_ratio_cpu"] = cpu > 0.0 ? r.game_time / cpu : 0.0;  // what an idle core would give
+  j["target_wall_s"] = target_wall_s(a.physics, r.game_time);
+  j["meets_target"] = r.wall_s <= target_wall_s(a.physics, r.game_time);
+  j["build"] = kKicklabBuild;
+  j["hardware_threads"] = std::thread::hardware_concurrency();
+
+  if (a.jobs > 1) {
+    // The same game `jobs` times at once, each a separate `kicklab match` process (as --games runs them).
+    match::GamesConfig g;
+    g.games = a.jobs;
+    g.jobs = a.jobs;
+    g.first_seed = a.seed;
+    g.executable = std::filesystem::read_symlink("/proc/self/exe");
+    g.match_args = {"--left", a.team, "--right", a.team, "--physics", a.physics, "--half-time",
+                    fmt::format("{}", a.half_time)};
+    g.progress = false;
+    if (progress) std::fprintf(stderr, "%d games at once ...\n", a.jobs);
+    const double child_cpu0 = children_cpu_s();
+    const match::GamesSummary s = match::run_games(g);
+    const double child_cpu = children_cpu_s() - child_cpu0;
+    j["jobs"] = a.jobs;
+    j["parallel_games_failed"] = s.failed;
+    j["parallel_wall_s"] = s.wall_s;
+    // 1.0: the games on their own cores took no longer than one game alone; 2.0: no gain from the cores.
+    j["parallel_to_single_ratio"] = r.wall_s > 0.0 ? s.wall_s / r.wall_s : 0.0;
+    j["parallel_games_per_hour"] = s.wall_s > 0.0 ? 3600.0 * s.games / s.wall_s : 0.0;
+    j["single_games_per_hour"] = r.wall_s > 0.0 ? 3600.0 / r.wall_s : 0.0;
+    // CPU per game when games run side by side over CPU of the game alone: above 1 when they slow each
+    // other down (shared caches, memory bandwidth) even on an otherwise idle machine.
+    j["parallel_cpu_per_game_s"] = s.games > 0 ? child_cpu / s.games : 0.0;
+    j["parallel_cpu_per_game_ratio"] = s.games > 0 && cpu > 0.0 ? child_cpu / s.games / cpu : 0.0;
+  }
+
+  if (a.json) {
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    fmt::print("match benchmark: {} robots ({}), {} physics, {:.0f} s of game time, {} build\n",
+               j["robots"].get<int>(), a.team, a.physics, r.game_time, kKicklabBuild);
+    fmt::print("  one game:    {:8.1f} s wall  {:6.2f}x real time  (target <= {:.1f} s){}; {:.1f} s CPU ({:.2f}x)\n",
+               r.wall_s, ratio, j["target_wall_s"].get<double>(), j["meets_target"].get<bool>() ? "" : "  MISSED",
+               cpu, j["realtime_ratio_cpu"].get<double>());
+    if (a.jobs > 1) {
+      fmt::print("  {} at once:  {:8.1f} s wall  {:6.2f}x the single game's wall time\n", a.jobs,
+                 j["parallel_wall_s"].get<double>(), j["parallel_to_single_ratio"].get<double>());
+    }
+  }
+  std::fflush(stdout);
+  return 0;
+}
+
 }  // namespace
 
 void register_bench_command(CLI::App& app) {
@@ -79,6 +207,32 @@ void register_bench_command(CLI::App& app) {
       throw;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "kicklab bench sim: %s\n", e.what());
+      finish(1);
+    }
+  });
+
+  auto m = std::make_shared<BenchMatchArgs>();
+  CLI::App* match = bench->add_subcommand(
+      "match", "wall time of a full 2 x 300 s game of 22 in-process robots, and of --jobs such games at once");
+  match->add_flag("--json", m->json, "print one JSON object (game_wall_s, realtime_ratio, ...)");
+  match->add_option("--physics", m->physics, "exact (as rcssserver3d) or fast")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"exact", "fast"}));
+  match->add_option("--half-time", m->half_time, "length of a half in s (a short run: e.g. 30)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 1e6));
+  match->add_option("--jobs", m->jobs, "also play this many games at once and compare their wall time")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  match->add_option("--seed", m->seed, "seed of the game (noise)")->capture_default_str();
+  match->add_option("--team", m->team, "built-in team playing both sides")->capture_default_str();
+  match->callback([m] {
+    try {
+      finish(run_bench_match(*m));
+    } catch (const CLI::Error&) {
+      throw;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "kicklab bench match: %s\n", e.what());
       finish(1);
     }
   });
