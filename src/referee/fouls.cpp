@@ -64,8 +64,8 @@ int simple_rank(const std::map<int, double>& dist, int unum) {
 
 }  // namespace
 
-Eigen::Vector3d reposition_outside_position(const sim::SimSpec& spec, const RefereeRules& /*rules*/, Side side,
-                                            int unum, const Eigen::Vector3d& ball) {
+Eigen::Vector3d reposition_outside_position(const sim::SimSpec& spec, const RefereeRules& /*rules*/,
+                                            Side side, int unum, const Eigen::Vector3d& ball) {
   const double x = (side == Side::Right ? kOutsideXPerUnum : -kOutsideXPerUnum) * (kOutsideXUnum - unum);
   const double y = (spec.field.width / 2.0 + kOutsideYBeyondLine) * (ball.y() < 0.0 ? 1.0 : -1.0);
   return {x, y, kOutsideZ};
@@ -81,10 +81,13 @@ ChargingVerdict judge_charging(const RefereeRules& rules, const ChargingPair& pa
   }
   ChargingVerdict v;
   v.charging = {true, true};
-  if (ball_dist[0] < rules.charging_max_ball_rules_dist || ball_dist[1] < rules.charging_max_ball_rules_dist) {
-    // Near the ball a player that heads for the ball at least as much as for the opponent is playing the ball.
+  if (ball_dist[0] < rules.charging_max_ball_rules_dist ||
+      ball_dist[1] < rules.charging_max_ball_rules_dist) {
+    // Near the ball a player that heads for the ball at least as much as for the opponent is playing the
+    // ball.
     for (int i = 0; i < 2; ++i) {
-      v.charging[i] = to_ball_deg[i] >= to_opp_deg[i] && to_ball_deg[i] >= rules.charging_min_ball_speed_angle_deg &&
+      v.charging[i] = to_ball_deg[i] >= to_opp_deg[i] &&
+                      to_ball_deg[i] >= rules.charging_min_ball_speed_angle_deg &&
                       speed[i] >= rules.charging_min_speed;
     }
     if (!v.charging[0] && !v.charging[1]) {
@@ -303,7 +306,8 @@ void FoulReferee::analyse_charging(const sim::World& world, const std::vector<Pl
 void FoulReferee::analyse_positions(Side team, const GameState& game, const std::vector<Player>& players,
                                     const sim::World& world) {
   const double dt = spec_.physics.cycle;
-  const Eigen::Vector2d own_goal(team == Side::Right ? spec_.field.length / 2.0 : -spec_.field.length / 2.0, 0.0);
+  const Eigen::Vector2d own_goal(team == Side::Right ? spec_.field.length / 2.0 : -spec_.field.length / 2.0,
+                                 0.0);
   const Eigen::Vector2d ball = xy(world.ball_position());
   int inside = 0;
   // Distances of every player not under a foul to the ball and to the own goal (the goalie in its area
@@ -346,7 +350,8 @@ void FoulReferee::analyse_positions(Side team, const GameState& game, const std:
                simple_rank(ball_dist, p.unum) == 2) {
       call(r, FoulType::Crowding);
     } else if (inside > max_inside && field_player && r.inside_area &&
-               (!r.prev_inside_area || (goalie_entered && simple_rank(goal_dist, p.unum) == max_inside + 1))) {
+               (!r.prev_inside_area ||
+                (goalie_entered && simple_rank(goal_dist, p.unum) == max_inside + 1))) {
       call(r, FoulType::IllegalDefence);
       --inside;
     } else if (field_player && (r.ground > rules_.ground_max_time / dt ||
@@ -445,8 +450,8 @@ void FoulReferee::reset_counters(PlayerRecord& r, const PlayerRecord& fresh) {
   r.charging_time = fresh.charging_time;
 }
 
-void FoulReferee::enforce(Side team, const GameState& game, sim::World& world, const std::vector<Player>& players,
-                          std::vector<Eigen::Vector2d>& taken) {
+void FoulReferee::enforce(Side team, const GameState& game, sim::World& world,
+                          const std::vector<Player>& players, std::vector<Eigen::Vector2d>& taken) {
   const double dt = spec_.physics.cycle;
   for (std::size_t i = 0; i < players.size(); ++i) {
     const Player& p = players[i];
@@ -466,7 +471,8 @@ void FoulReferee::enforce(Side team, const GameState& game, sim::World& world, c
         pos.z() = kHoldBaseZ + kHoldRisePerCycle * r.foul_time;
         world.translate_robot(p.robot, pos);
       } else {
-        Eigen::Vector3d spot = reposition_outside_position(spec_, rules_, p.side, p.unum, world.ball_position());
+        Eigen::Vector3d spot =
+            reposition_outside_position(spec_, rules_, p.side, p.unum, world.ball_position());
         if (rules_.foul_hold_time > 0.0) spot.z() = rules_.agent_radius;
         spot = safe_outside_spot(world, players, i, spot, taken);
         taken.push_back(xy(spot));

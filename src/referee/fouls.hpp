@@ -93,20 +93,20 @@ class FoulReferee {
   // rcssserver3d's per-player counters (playerGround, playerNotStanding, ... in soccerruleaspect.cpp), in
   // cycles. A fresh record is what ResetFoulCounterPlayer leaves.
   struct PlayerRecord {
-    int ground = 0;        // cycles below on_ground_height since the torso was last at standing height
-    int not_standing = 0;  // cycles below not_standing_height, reset after standing stand_reset_time
-    int standing = 0;      // consecutive cycles at or above not_standing_height
+    int ground = 0;            // cycles below on_ground_height since the torso was last at standing height
+    int not_standing = 0;      // cycles below not_standing_height, reset after standing stand_reset_time
+    int standing = 0;          // consecutive cycles at or above not_standing_height
     bool inside_area = false;  // in the own penalty area this cycle (players under a foul do not count)
     bool prev_inside_area = false;
     std::optional<FoulType> foul;  // the foul being enforced
     int foul_time = 0;             // cycles of the enforced foul: 1 when called, then counts the hold
     bool recorded = false;         // the foul is in fouls_
     Eigen::Vector2d push_from = Eigen::Vector2d::Zero();  // touching: the group centre it is pushed from
-    int since_ball_touch = 0;  // cycles since it touched the ball (charging immunity)
-    int charging_time = 0;     // cycles since a contact of it was judged no charge
-    int since_moved = 0;       // cycles since this referee moved it
+    int since_ball_touch = 0;                 // cycles since it touched the ball (charging immunity)
+    int charging_time = 0;                    // cycles since a contact of it was judged no charge
+    int since_moved = 0;                      // cycles since this referee moved it
     std::vector<Eigen::Vector2d> velocities;  // torso velocity of the last cycles, newest first
-    std::size_t last_group_size = 1;           // its touch group's size last cycle
+    std::size_t last_group_size = 1;          // its touch group's size last cycle
   };
   using Key = std::pair<int, int>;  // (side, unum)
   static Key key(const Player& p) { return {static_cast<int>(p.side), p.unum}; }
@@ -127,8 +127,8 @@ class FoulReferee {
   void analyse_touch_groups(protocol::Side team, const std::vector<Player>& players, const sim::World& world,
                             std::vector<std::vector<std::size_t>>& groups,
                             const std::vector<std::size_t>& group_of);
-  void enforce(protocol::Side team, const GameState& game, sim::World& world, const std::vector<Player>& players,
-               std::vector<Eigen::Vector2d>& taken);
+  void enforce(protocol::Side team, const GameState& game, sim::World& world,
+               const std::vector<Player>& players, std::vector<Eigen::Vector2d>& taken);
   Eigen::Vector3d safe_outside_spot(const sim::World& world, const std::vector<Player>& players,
                                     std::size_t self, Eigen::Vector3d spot,
                                     const std::vector<Eigen::Vector2d>& taken) const;

@@ -2,14 +2,21 @@
 // foul happens with trainer commands, the cycles run, and the referee's foul records and the players' places
 // are checked. The charging geometry, which needs robots running into each other (the trainer cannot give a
 // robot speed), is checked on the rule itself with chosen positions and velocities.
+#include "referee/fouls.hpp"
+
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <optional>
+#include <string>
+#include <vector>
 
-#include "referee/fouls.hpp"
 #include "scene.hpp"
+#include "server/scripted_agent.hpp"
+#include "server/simulation.hpp"
 
 namespace kicklab::rules_test {
 namespace {
@@ -46,25 +53,28 @@ std::optional<int> cycles_until_fouls(Scene& s, std::size_t count, double second
   return std::nullopt;
 }
 
-// --- RepositionOutsidePos -----------------------------------------------------------------------------------
+// --- RepositionOutsidePos
+// -----------------------------------------------------------------------------------
 
 TEST(FoulPlaces, OutsidePositionIsTheTrainersRepos) {
   const sim::SimSpec spec = sim::default_sim_spec();
   const referee::RefereeRules rules;
   // 7.3: (repos (unum 1)(team Right)) measured (3.6, -10.5, 1.0) with the ball at the centre.
-  const Eigen::Vector3d r1 = referee::reposition_outside_position(spec, rules, Side::Right, 1, {0.0, 0.0, 0.042});
+  const Eigen::Vector3d r1 =
+      referee::reposition_outside_position(spec, rules, Side::Right, 1, {0.0, 0.0, 0.042});
   EXPECT_NEAR(r1.x(), 3.6, 1e-9);
   EXPECT_NEAR(r1.y(), -10.5, 1e-9);
   EXPECT_NEAR(r1.z(), 1.0, 1e-9);
   // Left team on the negative side, the side line away from the ball, numbers above 7 past the centre.
-  const Eigen::Vector3d l3 = referee::reposition_outside_position(spec, rules, Side::Left, 3, {2.0, -1.0, 0.042});
+  const Eigen::Vector3d l3 =
+      referee::reposition_outside_position(spec, rules, Side::Left, 3, {2.0, -1.0, 0.042});
   EXPECT_NEAR(l3.x(), -2.4, 1e-9);
   EXPECT_NEAR(l3.y(), 10.5, 1e-9);
-  const Eigen::Vector3d l9 = referee::reposition_outside_position(spec, rules, Side::Left, 9, {0.0, 4.0, 0.042});
+  const Eigen::Vector3d l9 =
+      referee::reposition_outside_position(spec, rules, Side::Left, 9, {0.0, 4.0, 0.042});
   EXPECT_NEAR(l9.x(), 1.2, 1e-9);
   EXPECT_NEAR(l9.y(), -10.5, 1e-9);
 }
-
 
 // --- Incapable -------------------------------------------------------------------------------------------
 
@@ -175,8 +185,9 @@ TEST(FoulIncapable, SittingFieldPlayerIsCalledAfter30s) {
 // Four players in their own penalty area: the one that entered last (not the goalie) is moved just outside
 // it (edge + AgentRadius), the short way, here over the front line at x = -15 + 1.8 + 0.4.
 TEST(FoulIllegalDefence, FourthPlayerEnteringTheAreaIsMovedOut) {
-  Scene s({player(Side::Left, 1, -14.0, 0.0), player(Side::Left, 2, -10.0, -2.0), player(Side::Left, 3, -10.0, 2.0),
-           player(Side::Left, 4, -10.0, 0.0), player(Side::Right, 2, -5.0, 0.0)});
+  Scene s({player(Side::Left, 1, -14.0, 0.0), player(Side::Left, 2, -10.0, -2.0),
+           player(Side::Left, 3, -10.0, 2.0), player(Side::Left, 4, -10.0, 0.0),
+           player(Side::Right, 2, -5.0, 0.0)});
   s.move(Side::Left, 1, -14.5, 0.0);
   s.move(Side::Left, 2, -14.0, -2.0);
   s.move(Side::Left, 3, -14.0, 2.0);
@@ -205,8 +216,9 @@ TEST(FoulIllegalDefence, FourthPlayerEnteringTheAreaIsMovedOut) {
 // When the goalie is the one that enters last, the field player fourth by distance to the own goal goes
 // (here number 2, the farthest), over the nearer side line at |y| = 3.0 + 0.4.
 TEST(FoulIllegalDefence, GoalieEnteringLastPushesOutTheFarthest) {
-  Scene s({player(Side::Left, 1, -10.0, -1.0), player(Side::Left, 2, -10.0, -2.0), player(Side::Left, 3, -10.0, 2.0),
-           player(Side::Left, 4, -10.0, 0.0), player(Side::Right, 2, -5.0, 0.0)});
+  Scene s({player(Side::Left, 1, -10.0, -1.0), player(Side::Left, 2, -10.0, -2.0),
+           player(Side::Left, 3, -10.0, 2.0), player(Side::Left, 4, -10.0, 0.0),
+           player(Side::Right, 2, -5.0, 0.0)});
   s.move(Side::Left, 2, -14.4, -2.2);  // 2.28 m from the goal centre
   s.move(Side::Left, 3, -14.5, 2.0);   // 2.06 m
   s.move(Side::Left, 4, -13.5, 0.5);   // 1.58 m
@@ -230,8 +242,8 @@ TEST(FoulIllegalDefence, GoalieEnteringLastPushesOutTheFarthest) {
 // Robots facing +y, 0.15 m apart front to back, keep touching while they stand (measured: in contact every
 // cycle). A third one joining a pair makes a group of 3 > MaxTouchGroupSize 2.
 TEST(FoulTouching, ThirdPlayerJoiningAPairIsPushedFromTheGroup) {
-  Scene s({player(Side::Left, 2, -6.0, 0.0), player(Side::Left, 3, -6.0, 2.0), player(Side::Left, 4, -6.0, 4.0),
-           player(Side::Right, 2, -5.0, 0.0)});
+  Scene s({player(Side::Left, 2, -6.0, 0.0), player(Side::Left, 3, -6.0, 2.0),
+           player(Side::Left, 4, -6.0, 4.0), player(Side::Right, 2, -5.0, 0.0)});
   s.move(Side::Left, 2, -5.0, 0.0, 90.0);
   s.move(Side::Left, 3, -5.0, 0.15, 90.0);
   s.play_mode(PlayMode::PlayOn);
@@ -257,7 +269,8 @@ TEST(FoulTouching, ThirdPlayerJoiningAPairIsPushedFromTheGroup) {
 // An opponent joining a pair: its team is the minority, so one of the pair goes (rcssserver3d's last
 // opponent in the group; here the left player with the higher connection order, number 3, at the far end).
 TEST(FoulTouching, OpponentJoiningAPairPushesOneOfThePair) {
-  Scene s({player(Side::Left, 2, -6.0, 0.0), player(Side::Left, 3, -6.0, 2.0), player(Side::Right, 2, -5.0, 0.0)});
+  Scene s({player(Side::Left, 2, -6.0, 0.0), player(Side::Left, 3, -6.0, 2.0),
+           player(Side::Right, 2, -5.0, 0.0)});
   s.move(Side::Left, 3, -5.0, 0.0, 90.0);
   s.move(Side::Left, 2, -5.0, 0.15, 90.0);
   s.play_mode(PlayMode::PlayOn);
@@ -306,8 +319,8 @@ std::vector<referee::Player> referee_players(Scene& s) {
 // its third nearest 1.0 m from it; the nearest may stay. The kick-off team is exempt at its kick-off.
 // rcssserver3d 0.7.3 (all three distances 0) calls nothing here.
 TEST(FoulCrowding, SecondAndThirdNearestTooCloseToTheBallWhenAnOpponentIsThere) {
-  Scene s({player(Side::Left, 2, -6.0, 0.0), player(Side::Left, 3, -6.0, 2.0), player(Side::Left, 4, -6.0, 4.0),
-           player(Side::Right, 2, -6.0, 0.0)});
+  Scene s({player(Side::Left, 2, -6.0, 0.0), player(Side::Left, 3, -6.0, 2.0),
+           player(Side::Left, 4, -6.0, 4.0), player(Side::Right, 2, -6.0, 0.0)});
   s.move(Side::Left, 2, -0.3, 0.0);   // nearest the ball at the centre
   s.move(Side::Left, 3, 0.0, -0.38);  // second, 0.38 <= 0.4
   s.move(Side::Left, 4, 0.0, 0.9);    // third, 0.9 <= 1.0
@@ -348,6 +361,113 @@ TEST(FoulCrowding, SecondAndThirdNearestTooCloseToTheBallWhenAnOpponentIsThere) 
   EXPECT_GT(s.torso(Side::Left, 3).z(), 1.0);
 }
 
+// --- Charging (through the physics) -----------------------------------------------------------------------
+
+// Two standing opponents facing +x, B `gap` m ahead of A, whose agents drive only the head: the test turns
+// A's ankles forward (lle5, rle5 at +1.5 rad/s), so A leans into B's back ever faster (measured: 0.36 m/s
+// after 8 cycles, 0.55 m/s after 12).
+class LungeScene {
+ public:
+  LungeScene(int unum_a, double x, double gap) {
+    server::SimulationOptions o;
+    o.seed = 1;
+    o.noise = false;
+    sim_ = std::make_unique<server::Simulation>(o);
+    for (const char* team : {"L", "R"}) {
+      server::ScriptedAgentConfig c;
+      c.team = team;
+      c.unum = team[0] == 'L' ? unum_a : 2;
+      c.beam_x = -5.0;
+      c.effectors = {"he1", "he2"};
+      sim_->connect_inprocess(std::make_unique<server::ScriptedAgent>(c));
+    }
+    for (int i = 0; i < 8; ++i) sim_->cycle();
+    trainer(fmt::format("(agent (unum {})(team Left)(move {} 0 0.36 -90))", unum_a, x));
+    trainer(fmt::format("(agent (unum 2)(team Right)(move {} 0 0.36 -90))", x + gap));
+    trainer("(playMode PlayOn)");
+    for (int i = 0; i < 75; ++i) sim_->cycle();  // stand still for 1.5 s
+    a_ = robot(Side::Left, unum_a);
+    b_ = robot(Side::Right, 2);
+  }
+
+  // Leans A forward for up to `cycles` cycles, until a foul is called; returns A's fastest torso speed
+  // along x before the first robot contact, and whether a contact happened.
+  struct Result {
+    double speed_before_contact = 0.0;
+    bool contact = false;
+    int cycles = 0;
+  };
+  Result lunge(int cycles) {
+    const auto& model = sim_->world().model(a_);
+    const std::size_t ankles[] = {model.joint_by_effector("lle5"), model.joint_by_effector("rle5")};
+    Result r;
+    for (int i = 0; i < cycles && sim_->referee().fouls().empty(); ++i) {
+      for (const std::size_t j : ankles) sim_->world().set_joint_velocity(a_, j, 1.5);
+      sim_->cycle();
+      ++r.cycles;
+      for (const auto& c : sim_->world().contacts())
+        r.contact = r.contact || c.other == sim::ContactEvent::Other::Robot;
+      if (!r.contact)
+        r.speed_before_contact = std::max(r.speed_before_contact, sim_->world().torso_velocity(a_).x());
+    }
+    return r;
+  }
+
+  server::Simulation& sim() { return *sim_; }
+  Eigen::Vector3d torso_a() const { return sim_->world().torso_pose(a_).translation(); }
+  Eigen::Vector3d torso_b() const { return sim_->world().torso_pose(b_).translation(); }
+
+ private:
+  void trainer(const std::string& c) { sim_->receive_trainer(c, "rules-test"); }
+  sim::RobotId robot(Side side, int unum) const {
+    const auto id = sim_->find_agent(side, unum);
+    EXPECT_TRUE(id.has_value());
+    return id ? sim_->agent(*id)->robot.value_or(0) : 0;
+  }
+  std::unique_ptr<server::Simulation> sim_;
+  sim::RobotId a_ = 0, b_ = 0;
+};
+
+// Running into an opponent at >= 0.4 m/s (averaged over 3 cycles), towards the contact, far from the ball:
+// charging, called in the cycle of the contact (nothing reset the contact clock before), then the usual
+// penalty: held 0.5 s, beamed outside.
+TEST(FoulCharging, LeaningIntoAnOpponentFastIsCharging) {
+  LungeScene s(2, -5.0, 0.30);
+  const auto r = s.lunge(30);
+  EXPECT_GE(r.speed_before_contact, 0.5);
+  EXPECT_TRUE(r.contact);
+  ASSERT_EQ(s.sim().referee().fouls().size(), 1u);
+  const Foul f = s.sim().referee().fouls().front();
+  EXPECT_EQ(f.type, FoulType::Charging);
+  EXPECT_EQ(f.side, Side::Left);
+  EXPECT_EQ(f.unum, 2);
+  EXPECT_GT(s.torso_a().z(), 1.0);
+  EXPECT_GT(s.torso_b().z(), 0.3);  // the victim stays
+  for (int i = 0; i < 25; ++i) s.sim().cycle();
+  EXPECT_NEAR(s.torso_a().x(), -3.0, 1e-6);
+  EXPECT_NEAR(std::abs(s.torso_a().y()), 10.5, 1e-6);
+  EXPECT_EQ(s.sim().referee().fouls().size(), 1u);
+}
+
+// The same lean against an opponent 5 cm nearer: the contact comes at about 0.31 m/s, under ChargingMinSpeed.
+TEST(FoulCharging, LeaningIntoAnOpponentSlowlyIsNoFoul) {
+  LungeScene s(2, -5.0, 0.25);
+  const auto r = s.lunge(30);
+  EXPECT_TRUE(r.contact);
+  EXPECT_LT(r.speed_before_contact, 0.4);
+  EXPECT_GT(r.speed_before_contact, 0.2);
+  EXPECT_TRUE(s.sim().referee().fouls().empty());
+}
+
+// A goalie in its own penalty area is exempt: the same fast lean by the left goalie at x = -14.5 is no foul.
+TEST(FoulCharging, GoalieInItsAreaIsExempt) {
+  LungeScene s(1, -14.5, 0.30);
+  const auto r = s.lunge(30);
+  EXPECT_GE(r.speed_before_contact, 0.5);
+  EXPECT_TRUE(r.contact);
+  EXPECT_TRUE(s.sim().referee().fouls().empty());
+}
+
 // --- Charging (the rule's geometry) ---------------------------------------------------------------------
 
 struct PairSpec {
@@ -377,7 +497,11 @@ TEST(FoulCharging, FarFromTheBallTheOneRunningInCharges) {
   v = judge({{0.0, 0.0}, {0.0, 0.6}, {0.25, 0.0}, {0.0, 0.0}, ball});
   EXPECT_FALSE(v.charging[0]);
   // 0.45 m/s at 60 degrees off: 0.225 towards the contact, still charging; at 70 degrees (0.15) not.
-  v = judge({{0.0, 0.0}, {0.45 * std::cos(std::numbers::pi / 3), 0.45 * std::sin(std::numbers::pi / 3)}, {0.25, 0.0}, {0.0, 0.0}, ball});
+  v = judge({{0.0, 0.0},
+             {0.45 * std::cos(std::numbers::pi / 3), 0.45 * std::sin(std::numbers::pi / 3)},
+             {0.25, 0.0},
+             {0.0, 0.0},
+             ball});
   EXPECT_TRUE(v.charging[0]);
   const double a70 = 70.0 * std::numbers::pi / 180.0;
   v = judge({{0.0, 0.0}, {0.45 * std::cos(a70), 0.45 * std::sin(a70)}, {0.25, 0.0}, {0.0, 0.0}, ball});
