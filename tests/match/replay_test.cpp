@@ -347,7 +347,7 @@ TEST_F(ReplayTest, ServeKeepsThePaceAndStartsLateMonitorsWithAFullState) {
 TEST_F(ReplayTest, KicklabReplayPrintsTheSummaryAsJson) {
   const auto binary = kicklab::testing::binary_dir() / "kicklab";
   if (!fs::exists(binary)) GTEST_SKIP() << binary << " not built";
-  if (std::system((binary.string() + " replay --help >/dev/null 2>&1").c_str()) != 0) {
+  if (std::system((binary.string() + " --help 2>&1 | grep -q '^  replay '").c_str()) != 0) {
     GTEST_SKIP() << "the replay subcommand is not registered in src/apps/commands.cpp yet";
   }
   const std::string cmd = binary.string() + " replay " + rec().file.string() + " --json";
