@@ -42,6 +42,12 @@ constexpr double kOverrunAllowance = 120.0;
 // How long a single TCP cycle may wait for its agents before the match is declared stuck (the server
 // skips silent agents after 2 s and drops them after 10 s, so this only trips when nobody is left).
 constexpr double kStuckCycleSeconds = 30.0;
+// Cycles run after GameOver: two monitor frames at the default monitor interval of 2.
+constexpr int kCyclesAfterGameOver = 4;
+
+bool game_over(const server::Simulation& sim) {
+  return sim.game_state().play_mode() == referee::PlayMode::GameOver;
+}
 
 std::string effective_name(const TeamSpec& t, Side side) {
   if (!t.name.empty()) return t.name;
@@ -257,10 +263,16 @@ MatchResult play_match(const MatchConfig& config) {
         event_sent[k] = true;
       }
     }
+    if (config.on_cycle) config.on_cycle(g);
     progress.update(sim, start);
     if (sim.server_time() > give_up_server_time) break;  // incomplete: completed stays false
   }
 
+  // A few more cycles so that the replay's last frames show GameOver (the clock stands still there).
+  for (int k = 0; k < kCyclesAfterGameOver && game_over(sim); ++k) {
+    if (!field.cycle()) break;
+    if (config.on_cycle) config.on_cycle(sim.game_state());
+  }
   const auto& g = sim.game_state();
   r.score_left = g.score(Side::Left);
   r.score_right = g.score(Side::Right);

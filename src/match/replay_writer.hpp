@@ -8,21 +8,21 @@
 
 namespace kicklab::match {
 
-class ReplayError : public std::runtime_error {
+class ReplayWriteError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
 class ReplayWriter {
  public:
-  // Creates (truncates) the file; its parent folder must exist. Throws ReplayError naming the path.
+  // Creates (truncates) the file; its parent folder must exist. Throws ReplayWriteError naming the path.
   explicit ReplayWriter(const std::filesystem::path& path, int level = 1);
   ~ReplayWriter();  // closes (errors are lost: call close() to see them)
   ReplayWriter(const ReplayWriter&) = delete;
   ReplayWriter& operator=(const ReplayWriter&) = delete;
 
   void write(std::string_view message);  // one monitor message, without its length prefix
-  void close();                          // flushes; throws ReplayError when the file could not be written
+  void close();                          // flushes; throws ReplayWriteError when the file could not be written
   std::size_t messages() const { return messages_; }
   std::size_t bytes_in() const { return bytes_in_; }  // uncompressed, with the newlines
 
