@@ -18,9 +18,15 @@ configure: $(BUILD)/CMakeCache.txt
 build: deps configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job. Until the referee issue lands: the server with one in-process standing robot for 10 s.
+# The main job: one full game (2 x 300 s, exact physics) between two built-in teams, printing the score, the
+# goals and the replay path (runs/match-<left>-vs-<right>-s<seed>/replay.log.gz). E.g.
+# `make run RUN_RIGHT=stand RUN_PHYSICS=fast RUN_SEED=3`.
+RUN_LEFT ?= stand
+RUN_RIGHT ?= wiggle
+RUN_PHYSICS ?= exact
+RUN_SEED ?= 0
 run: build
-	./$(BUILD)/kicklab server --sync --inprocess stand --duration 10
+	./$(BUILD)/kicklab match --left $(RUN_LEFT) --right $(RUN_RIGHT) --physics $(RUN_PHYSICS) --seed $(RUN_SEED)
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
