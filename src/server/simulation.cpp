@@ -391,7 +391,9 @@ void Simulation::apply_actions(Agent& a) {
       const robot::RobotModel& m = world_->model(*a.robot);
       for (const auto& h : action.hinges) {
         const std::size_t j = m.joint_by_effector(h.effector);
-        if (j != robot::RobotModel::npos) world_->set_joint_velocity(*a.robot, j, h.velocity);
+        if (j == robot::RobotModel::npos) continue;
+        // A joint frozen by a self-collision foul stays at 0 rad/s whatever the agent asks (6.7).
+        world_->set_joint_velocity(*a.robot, j, referee_->joint_frozen(a.side, a.unum, j) ? 0.0 : h.velocity);
       }
     }
     if (action.scene) a.deferred.emplace_back(std::move(*action.scene));
@@ -591,6 +593,13 @@ void Simulation::cycle() {
   // The automatic referee (goals, outs, set pieces, kick-off, drop ball) runs at the same point, in
   // rcssserver3d's GameControlServer::Update: its mode changes show in the next cycle's perceptions.
   referee_->update(game_, *world_, referee_players(), ball_touches());
+  // A joint a self-collision freezes stops at once, not with the agent's next message.
+  for (const auto& p : agents_) {
+    if (!p->robot || p->side == Side::None) continue;
+    for (const std::size_t j : referee_->frozen_joints(p->side, p->unum)) {
+      world_->set_joint_velocity(*p->robot, j, 0.0);
+    }
+  }
   if (game_.play_mode() == referee::PlayMode::BeforeKickOff) {
     world_->set_ball_position(Eigen::Vector3d(0.0, 0.0, spec_.ball.radius));
     world_->set_ball_velocity(Eigen::Vector3d::Zero());
