@@ -1,7 +1,9 @@
 #pragma once
 // Writes a replay (replay_format.hpp): each monitor message plus '\n' into a gzip stream. zlib's gzip
 // header carries no time stamp (mtime 0), so the bytes depend only on the messages. Level 1 is the default:
-// on a full game's stream it is several times faster than level 6 for a file about 1.4 times larger.
+// on 30 s of a stand-vs-wiggle game (62 MB of monitor text, every robot moving) level 1 took 0.74 s for
+// 20.7 MB, level 6 3.4 s for 17.7 MB (level 9: 9.7 s, 17.4 MB); a whole game is ten times that, and the
+// writer must not eat the time budget of a fast game.
 #include <filesystem>
 #include <stdexcept>
 #include <string_view>
