@@ -98,7 +98,9 @@ double process_cpu_s() {
 double children_cpu_s() {
   rusage u{};
   getrusage(RUSAGE_CHILDREN, &u);
-  const auto sec = [](const timeval& v) { return static_cast<double>(v.tv_sec) + 1e-6 * static_cast<double>(v.tv_usec); };
+  const auto sec = [](const timeval& v) {
+    return static_cast<double>(v.tv_sec) + 1e-6 * static_cast<double>(v.tv_usec);
+  };
   return sec(u.ru_utime) + sec(u.ru_stime);
 }
 
@@ -146,8 +148,8 @@ int run_bench_match(const BenchMatchArgs& a) {
     g.jobs = a.jobs;
     g.first_seed = a.seed;
     g.executable = std::filesystem::read_symlink("/proc/self/exe");
-    g.match_args = {"--left", a.team, "--right", a.team, "--physics", a.physics, "--half-time",
-                    fmt::format("{}", a.half_time)};
+    g.match_args = {"--left",    a.team,    "--right",     a.team,
+                    "--physics", a.physics, "--half-time", fmt::format("{}", a.half_time)};
     g.progress = false;
     if (progress) std::fprintf(stderr, "%d games at once ...\n", a.jobs);
     const double child_cpu0 = children_cpu_s();
@@ -171,9 +173,10 @@ int run_bench_match(const BenchMatchArgs& a) {
   } else {
     fmt::print("match benchmark: {} robots ({}), {} physics, {:.0f} s of game time, {} build\n",
                j["robots"].get<int>(), a.team, a.physics, r.game_time, kKicklabBuild);
-    fmt::print("  one game:    {:8.1f} s wall  {:6.2f}x real time  (target <= {:.1f} s){}; {:.1f} s CPU ({:.2f}x)\n",
-               r.wall_s, ratio, j["target_wall_s"].get<double>(), j["meets_target"].get<bool>() ? "" : "  MISSED",
-               cpu, j["realtime_ratio_cpu"].get<double>());
+    fmt::print(
+        "  one game:    {:8.1f} s wall  {:6.2f}x real time  (target <= {:.1f} s){}; {:.1f} s CPU ({:.2f}x)\n",
+        r.wall_s, ratio, j["target_wall_s"].get<double>(), j["meets_target"].get<bool>() ? "" : "  MISSED",
+        cpu, j["realtime_ratio_cpu"].get<double>());
     if (a.jobs > 1) {
       fmt::print("  {} at once:  {:8.1f} s wall  {:6.2f}x the single game's wall time\n", a.jobs,
                  j["parallel_wall_s"].get<double>(), j["parallel_to_single_ratio"].get<double>());
@@ -213,7 +216,8 @@ void register_bench_command(CLI::App& app) {
 
   auto m = std::make_shared<BenchMatchArgs>();
   CLI::App* match = bench->add_subcommand(
-      "match", "wall time of a full 2 x 300 s game of 22 in-process robots, and of --jobs such games at once");
+      "match",
+      "wall time of a full 2 x 300 s game of 22 in-process robots, and of --jobs such games at once");
   match->add_flag("--json", m->json, "print one JSON object (game_wall_s, realtime_ratio, ...)");
   match->add_option("--physics", m->physics, "exact (as rcssserver3d) or fast")
       ->capture_default_str()

@@ -4,13 +4,12 @@
 #include "match/games.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <poll.h>
 #include <spawn.h>
+#include <spdlog/spdlog.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -105,7 +104,8 @@ bool drain(int fd, std::string& into, std::size_t keep_tail) {
 
 std::string exit_text(int status) {
   if (WIFEXITED(status)) return fmt::format("exit code {}", WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
+  if (WIFSIGNALED(status))
+    return fmt::format("killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
   return fmt::format("wait status {}", status);
 }
 
@@ -128,7 +128,8 @@ std::optional<MatchResult> finish_game(Child& c) {
   }
   const std::string what = fmt::format("game {} (seed {})", c.index + 1, c.seed);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    spdlog::error("{} failed, {}; its stderr ends with:\n{}", what, exit_text(status), tail_text(c.stderr_text));
+    spdlog::error("{} failed, {}; its stderr ends with:\n{}", what, exit_text(status),
+                  tail_text(c.stderr_text));
     return std::nullopt;
   }
   try {
@@ -184,11 +185,13 @@ GamesSummary run_games(const GamesConfig& config) {
     if (!progress) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double per_min = elapsed > 0 ? 60.0 * static_cast<double>(done) / elapsed : 0.0;
-    const double eta = done > 0 ? elapsed / static_cast<double>(done) * static_cast<double>(total - done) : NAN;
-    std::fprintf(stderr, "\r%s", fmt::format("games {}/{}  {:.1f} games/min  ETA {}  goal difference {:+d}{}   ",
-                                             done, total, per_min, minutes_text(eta), goal_diff,
-                                             failed > 0 ? fmt::format("  {} failed", failed) : "")
-                                     .c_str());
+    const double eta =
+        done > 0 ? elapsed / static_cast<double>(done) * static_cast<double>(total - done) : NAN;
+    std::fprintf(
+        stderr, "\r%s",
+        fmt::format("games {}/{}  {:.1f} games/min  ETA {}  goal difference {:+d}{}   ", done, total, per_min,
+                    minutes_text(eta), goal_diff, failed > 0 ? fmt::format("  {} failed", failed) : "")
+            .c_str());
     std::fflush(stderr);
   };
 

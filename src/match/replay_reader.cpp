@@ -48,9 +48,9 @@ bool ReplayReader::fill() {
     const char* msg = gzerror(gz, &code);
     buffer_.resize(old);
     // The line that was being read when the stream broke.
-    throw ReplayError(file_, line_ + 1,
-                      std::string("damaged gzip stream (") + (msg != nullptr ? msg : "?") +
-                          "); the file may be truncated");
+    throw ReplayError(
+        file_, line_ + 1,
+        std::string("damaged gzip stream (") + (msg != nullptr ? msg : "?") + "); the file may be truncated");
   }
   buffer_.resize(old + static_cast<std::size_t>(n));
   if (n == 0) {

@@ -226,7 +226,8 @@ std::string ReplayServer::late_start_frame() const {
   // The last full state's scene with the predicates of now: a viewer joining at 3-1 shows 3-1.
   const auto& p = decoder_.predicates();
   std::string out = "(";
-  for (const auto& [name, value] : p.parameters) out += fmt::format("({} {})", name, protocol::monitor_number(value));
+  for (const auto& [name, value] : p.parameters)
+    out += fmt::format("({} {})", name, protocol::monitor_number(value));
   if (!p.play_modes.empty()) {
     out += "(play_modes";
     for (const auto& m : p.play_modes) out += " " + m;

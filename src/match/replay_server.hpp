@@ -26,10 +26,10 @@ namespace kicklab::match {
 
 struct ReplayServeOptions {
   std::string bind = "127.0.0.1";
-  std::uint16_t port = 3200;  // 0: any free port (see ReplayServer::port())
-  double speed = 1.0;         // > 0; 2 plays twice as fast as the game was played
-  double idle_step = 0.04;    // wall time between frames whose game time does not advance (x 1/speed)
-  double max_step = 1.0;      // a longer game-time jump (a trainer time change) is played as idle_step
+  std::uint16_t port = 3200;     // 0: any free port (see ReplayServer::port())
+  double speed = 1.0;            // > 0; 2 plays twice as fast as the game was played
+  double idle_step = 0.04;       // wall time between frames whose game time does not advance (x 1/speed)
+  double max_step = 1.0;         // a longer game-time jump (a trainer time change) is played as idle_step
   bool wait_for_monitor = true;  // hold the first frame until a monitor is connected
   std::function<void(std::string_view)> log;  // one line per connect / disconnect (nothing when empty)
 };
@@ -78,8 +78,8 @@ class ReplayServer {
   std::uint64_t next_monitor_ = 1;
   std::optional<std::string> next_message_;  // read, due at next_due_
   std::chrono::steady_clock::time_point next_due_{};
-  std::optional<double> last_time_;          // game time of the frame last played
-  std::string last_full_state_;  // the scene part of the last RSG, with its predicates cut off
+  std::optional<double> last_time_;  // game time of the frame last played
+  std::string last_full_state_;      // the scene part of the last RSG, with its predicates cut off
   bool playing_ = false;
   bool done_ = false;
   std::atomic<bool> stop_{false};

@@ -67,8 +67,8 @@ std::string to_text(const ReplaySummary& s) {
   const std::string left = team_or(s.team_left, "(left)");
   const std::string right = team_or(s.team_right, "(right)");
   std::string out = fmt::format("{}\n{} {} - {} {}\n", s.file, left, s.score_left, s.score_right, right);
-  out += fmt::format("duration {:.2f} s of game time ({} to {}), {} frames ({} full states)\n",
-                     s.duration(), clock(s.start_time), clock(s.end_time), s.frames, s.full_states);
+  out += fmt::format("duration {:.2f} s of game time ({} to {}), {} frames ({} full states)\n", s.duration(),
+                     clock(s.start_time), clock(s.end_time), s.frames, s.full_states);
   out += fmt::format("goals ({}):\n", s.goals.size());
   for (const auto& g : s.goals) {
     out += fmt::format("  {:>9}  {:<5}  {}\n", clock(g.time), protocol::side_name_lower(g.team),

@@ -5,10 +5,9 @@
 // not say who scored, so a goal's unum is 0.
 #include <cstddef>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "match/match.hpp"
 #include "protocol/monitor_decoder.hpp"
@@ -36,9 +35,9 @@ struct ReplaySummary {
   std::string team_right;
   int score_left = 0;
   int score_right = 0;
-  std::vector<GoalEvent> goals;         // in time order, unum 0 (the stream does not carry it)
-  std::vector<ModeChange> play_modes;   // the first frame's mode, then every change
-  std::vector<HalfChange> halves;       // the first frame's half, then every change
+  std::vector<GoalEvent> goals;        // in time order, unum 0 (the stream does not carry it)
+  std::vector<ModeChange> play_modes;  // the first frame's mode, then every change
+  std::vector<HalfChange> halves;      // the first frame's half, then every change
   std::vector<ReplayFoul> fouls;
   double start_time = 0.0;  // game time of the first frame
   double end_time = 0.0;    // of the last frame
@@ -64,7 +63,7 @@ class ReplaySummarizer {
 
 ReplaySummary summarize_replay(const std::filesystem::path& file);
 
-std::string to_text(const ReplaySummary& s);  // `kicklab replay FILE`
+std::string to_text(const ReplaySummary& s);     // `kicklab replay FILE`
 nlohmann::json to_json(const ReplaySummary& s);  // `kicklab replay FILE --json`
 
 }  // namespace kicklab::match

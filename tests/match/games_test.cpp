@@ -2,6 +2,8 @@
 // script that answers `match ... --seed S --json` with a prepared result, so spawning, parallelism, failures
 // and seed order are tested on their own), and `kicklab match --games 4 --jobs 2` end to end against the
 // same seeds played one by one.
+#include "match/games.hpp"
+
 #include <gtest/gtest.h>
 #include <spdlog/sinks/ostream_sink.h>
 #include <spdlog/spdlog.h>
@@ -14,14 +16,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "match/games.hpp"
 #include "match/match.hpp"
 #include "shared_dir.hpp"
 
@@ -142,7 +142,8 @@ TEST(RunGames, SpawnsAtMostJobsAtATimeKeepsSeedOrderAndCountsFailures) {
   FakeKicklab fake;
   // Seeds 0..5: 3 crashes, 4 prints garbage; the others have distinct scores.
   const std::vector<std::pair<int, int>> scores{{1, 0}, {0, 0}, {2, 1}, {0, 0}, {0, 0}, {0, 3}};
-  for (std::uint64_t s = 0; s < scores.size(); ++s) fake.prepare(result(scores[s].first, scores[s].second, s));
+  for (std::uint64_t s = 0; s < scores.size(); ++s)
+    fake.prepare(result(scores[s].first, scores[s].second, s));
 
   std::ostringstream log_text;
   auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(log_text);
@@ -266,8 +267,8 @@ TEST(KicklabMatchGames, FourGamesOnTwoJobsMatchTheSameSeedsPlayedOneByOne) {
   fs::create_directories(dir);
   // Halves of 2 s keep the test short: the score rules (kick-offs, GameOver) are the same as in 300 s.
   const std::string common = binary.string() + " match --left stand --right stand --half-time 2";
-  const CommandRun many =
-      run_command(common + " --games 4 --jobs 2 --seed 10 --json --replay " + (dir / "many").string() + " 2>&1");
+  const CommandRun many = run_command(common + " --games 4 --jobs 2 --seed 10 --json --replay " +
+                                      (dir / "many").string() + " 2>&1");
   ASSERT_TRUE(exited_ok(many)) << many.out;
   const auto j = nlohmann::json::parse(many.out.substr(many.out.find('{')));
   EXPECT_EQ(j["games"], 4);
@@ -277,7 +278,8 @@ TEST(KicklabMatchGames, FourGamesOnTwoJobsMatchTheSameSeedsPlayedOneByOne) {
   for (int i = 0; i < 4; ++i) {
     const int seed = 10 + i;
     const fs::path replay = dir / ("single-" + std::to_string(seed) + ".log.gz");
-    const CommandRun one = run_command(common + " --seed " + std::to_string(seed) + " --json --replay " + replay.string());
+    const CommandRun one =
+        run_command(common + " --seed " + std::to_string(seed) + " --json --replay " + replay.string());
     ASSERT_TRUE(exited_ok(one)) << one.out;
     const auto r = match::match_result_from_json(nlohmann::json::parse(one.out));
     const auto& g = j["results"][i];
