@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -50,8 +51,11 @@ pid_t PlayerProcesses::start(const std::string& command, std::string label) {
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error(fmt::format("{}: cannot fork: {}", label, std::strerror(errno)));
   if (pid == 0) {
-    // Child: its own process group, stdout onto stderr, then the shell. Only async-signal-safe calls here.
+    // Child: its own process group (a terminal's Ctrl-C reaches only the match), SIGTERM when the match
+    // dies without stopping it (Ctrl-C, a crash), stdout onto stderr, then the shell. Only
+    // async-signal-safe calls here.
     ::setpgid(0, 0);
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     ::dup2(STDERR_FILENO, STDOUT_FILENO);
     ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
