@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace kicklab::referee {
 namespace {
@@ -93,12 +94,11 @@ void SelfCollisionReferee::update(double now, const GameState& game, const sim::
       s.pairs = self_collision_pairs(model);
     }
     s.colliding.clear();
-    // Box poses once per cycle; a bounding-sphere test skips the far pairs.
-    std::map<std::size_t, OrientedBox> boxes;
+    // Box poses once per cycle, when a pair needs them; a bounding-sphere test skips the far pairs.
+    std::vector<std::optional<OrientedBox>> boxes(model.bodies.size());
     auto box = [&](std::size_t b) -> const OrientedBox& {
-      auto it = boxes.find(b);
-      if (it == boxes.end()) it = boxes.emplace(b, body_box(world, p.robot, b)).first;
-      return it->second;
+      if (!boxes[b]) boxes[b] = body_box(world, p.robot, b);
+      return *boxes[b];
     };
     bool froze = false;
     for (const auto& pair : s.pairs) {

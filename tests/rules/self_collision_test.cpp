@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <set>
 #include <string>
 
 #include "protocol/perception.hpp"
@@ -90,8 +91,14 @@ TEST(SelfCollisionBoxes, PairsSkipTheNotCollideSetsAndNonBoxes) {
 // --- robots
 // -------------------------------------------------------------------------------------------------
 
-// Target angles (degrees) by effector name, changed by the test between cycles.
-using Targets = std::map<std::string, double>;
+// What the test asks of the agent, changed between cycles: target angles (degrees) by effector; effectors in
+// `silent` get no command at all (the simulator keeps the last velocity they got); `once` velocities (rad/s)
+// go into the next message only.
+struct Targets {
+  std::map<std::string, double> deg;
+  std::set<std::string> silent;
+  std::map<std::string, double> once;
+};
 
 // An agent that drives the joints named in its targets towards them (a P-controller on the HJ angles it
 // perceives, as any agent would) and holds every other joint at 0 rad/s.
@@ -109,11 +116,17 @@ class PoseAgent : public server::InProcessAgent {
     std::string out;
     for (const auto& j : model_.joints) {
       double v = 0.0;
-      const auto t = targets_->find(j.effector);
+      const auto t = targets_->deg.find(j.effector);
       const protocol::JointPercept* hj = p.joint(j.perceptor);
-      if (t != targets_->end() && hj) v = std::clamp(5.0 * (t->second - hj->angle_deg) * kDeg, -3.0, 3.0);
+      if (t != targets_->deg.end() && hj) v = std::clamp(5.0 * (t->second - hj->angle_deg) * kDeg, -3.0, 3.0);
+      if (const auto o = targets_->once.find(j.effector); o != targets_->once.end()) {
+        v = o->second;
+      } else if (targets_->silent.count(j.effector)) {
+        continue;
+      }
       out += fmt::format("({} {:.4f})", j.effector, v);
     }
+    targets_->once.clear();
     return out + "(syn)";
   }
 
@@ -223,8 +236,8 @@ class FoldScene {
     const robot::RobotModel& m = s.sim().world().model(robot);
     for (const char* e : {"rae1", "rae2", "rae3", "rae4"}) arm.push_back(m.joint_by_effector(e));
     lae1 = m.joint_by_effector("lae1");
-    (*targets)["rae1"] = -90.0;  // shoulder pitch: the arm down along the body
-    (*targets)["rae4"] = 0.0;
+    targets->deg["rae1"] = -90.0;  // shoulder pitch: the arm down along the body
+    targets->deg["rae4"] = 0.0;
     s.run(1.5);
   }
   double angle(std::size_t joint) { return s.sim().world().joint_angle(robot, joint); }
@@ -236,7 +249,7 @@ class FoldScene {
   // Swings the forearm inwards (elbow roll towards 80 deg) until a self-collision foul is called.
   bool fold_until_called(double seconds) {
     const std::size_t before = self_collision_fouls(s);
-    (*targets)["rae4"] = 80.0;
+    targets->deg["rae4"] = 80.0;
     return s.run_until([&] { return self_collision_fouls(s) > before; }, seconds);
   }
 
@@ -282,10 +295,10 @@ TEST(SelfCollision, ForearmThroughTheTorsoIsCalledAndTheArmHeldForOneSecond) {
   std::vector<double> held;
   for (std::size_t j : f.arm) held.push_back(f.angle(j));
   const double left0 = f.angle(f.lae1);
-  (*f.targets)["rae1"] = 0.0;
-  (*f.targets)["rae4"] = 0.0;
-  (*f.targets)["rae2"] = -40.0;
-  (*f.targets)["lae1"] = -40.0;
+  f.targets->deg["rae1"] = 0.0;
+  f.targets->deg["rae4"] = 0.0;
+  f.targets->deg["rae2"] = -40.0;
+  f.targets->deg["lae1"] = -40.0;
   f.s.run_cycles(49);
   EXPECT_TRUE(f.arm_frozen());
   for (std::size_t k = 0; k < f.arm.size(); ++k) {
@@ -310,10 +323,10 @@ TEST(SelfCollision, NoSecondFreezeWithinTheThawTimeThenFrozenAgain) {
   ASSERT_FALSE(f.arm_frozen());
   // Out and in again within the thaw time (released at +1 s, may freeze again from +3 s): the forearm swings
   // through the torso to its target, seen colliding, not frozen, not called.
-  (*f.targets)["rae4"] = 0.0;
+  f.targets->deg["rae4"] = 0.0;
   f.s.run(0.5);
   EXPECT_LT(f.elbow_roll_deg(), 15.0);
-  (*f.targets)["rae4"] = 80.0;
+  f.targets->deg["rae4"] = 80.0;
   f.s.run(0.9);  // now +2.4 s
   EXPECT_GT(f.elbow_roll_deg(), 75.0);
   EXPECT_FALSE(f.s.sim().referee().self_collision_referee().last_collisions(Side::Left, 2).empty());
@@ -324,6 +337,20 @@ TEST(SelfCollision, NoSecondFreezeWithinTheThawTimeThenFrozenAgain) {
   EXPECT_NEAR(f.s.sim().referee().fouls().back().game_time - first, 3.0, 0.021);
   EXPECT_EQ(f.s.sim().referee().fouls().back().index, static_cast<int>(f.s.sim().referee().fouls().size()));
   EXPECT_TRUE(f.arm_frozen());
+}
+
+TEST(SelfCollision, AFrozenJointStopsAtOnceEvenWithoutANewCommand) {
+  // The agent sets the elbow roll turning inwards once and then sends the arm nothing: the simulator keeps
+  // that velocity, so only the referee's stop at the call holds the arm, during the freeze and after it.
+  FoldScene f;
+  f.targets->silent = {"rae1", "rae2", "rae3", "rae4"};
+  f.targets->once["rae4"] = 2.0;
+  ASSERT_TRUE(f.s.run_until([&] { return self_collision_fouls(f.s) == 1; }, 1.5));
+  const double called_at_deg = f.elbow_roll_deg();
+  f.s.run(1.5);
+  EXPECT_FALSE(f.arm_frozen());
+  EXPECT_NEAR(f.elbow_roll_deg(), called_at_deg, 1.0);
+  EXPECT_LT(f.elbow_roll_deg(), 70.0);
 }
 
 TEST(SelfCollision, NothingIsCalledWithFoulOnSelfCollisionsOff) {
