@@ -226,10 +226,10 @@ TEST(SelfCollision, StandingAndWigglingNaosOfEveryTypeAreNeverCalledIn10s) {
 // overlaps the thigh's x range by 1.7 cm only).
 class FoldScene {
  public:
-  explicit FoldScene(std::optional<referee::RefereeRules> rules = std::nullopt)
+  explicit FoldScene(std::optional<referee::RefereeRules> rules = std::nullopt, int type = 0)
       : targets(std::make_shared<Targets>()), s(std::vector<ScenePlayer>{}, 1, false, rules) {
     s.sim().connect_inprocess(std::make_unique<PoseAgent>(
-        config("L", 2, 0, -3.0, 0.0, server::ScriptedAgentConfig::Behaviour::Stand), targets));
+        config("L", 2, type, -3.0, 0.0, server::ScriptedAgentConfig::Behaviour::Stand), targets));
     s.run_cycles(8);
     s.play_mode(PlayMode::PlayOn);
     robot = *s.robot(Side::Left, 2);
@@ -259,6 +259,29 @@ class FoldScene {
   std::vector<std::size_t> arm;  // rae1..rae4
   std::size_t lae1 = 0;
 };
+
+TEST(SelfCollision, ArmsHangingDownBesideTheThighsAreNoFoulOnEveryType) {
+  // The hanging forearm overlaps the thigh's x range: by 1.7 cm on type 0, by 3.5 cm on type 3 (its hips are
+  // wider), just inside the tolerance.
+  for (int type = 0; type < 5; ++type) {
+    FoldScene f(std::nullopt, type);
+    f.targets->deg["lae1"] = -90.0;
+    f.s.run(1.0);
+    const sim::World& world = f.s.sim().world();
+    const robot::RobotModel& m = world.model(f.robot);
+    double deepest = -1.0;
+    for (const char* side : {"r", "l"}) {
+      const std::string arm = std::string(side) + "lowerarm";
+      const std::string thigh = std::string(side) + "thigh";
+      deepest = std::max(deepest, box_overlap(referee::body_box(world, f.robot, m.body_by_name(arm)),
+                                              referee::body_box(world, f.robot, m.body_by_name(thigh))));
+    }
+    fmt::print("type {}: hanging forearm-thigh overlap {:.4f} m\n", type, deepest);
+    EXPECT_GT(deepest, 0.0) << "type " << type;  // they do overlap, but less than the tolerance
+    EXPECT_LT(deepest, kTolerance) << "type " << type;
+    EXPECT_EQ(self_collision_fouls(f.s), 0u) << "type " << type;
+  }
+}
 
 TEST(SelfCollision, ForearmThroughTheTorsoIsCalledAndTheArmHeldForOneSecond) {
   FoldScene f;
