@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "match/match.hpp"
+#include "match/replay_summary.hpp"
 #include "shared_dir.hpp"
 
 namespace {
@@ -293,6 +294,21 @@ TEST(KicklabMatchGames, FourGamesOnTwoJobsMatchTheSameSeedsPlayedOneByOne) {
     const std::string b = read_bytes(replay);
     EXPECT_FALSE(a.empty()) << g["replay"];
     EXPECT_TRUE(a == b) << "seed " << seed << ": the replays differ";
+    // The replay tells the same story as the result: score, goal times, two halves, GameOver at the end.
+    const auto summary = match::summarize_replay(replay);
+    EXPECT_EQ(summary.score_left, r.score_left);
+    EXPECT_EQ(summary.score_right, r.score_right);
+    ASSERT_EQ(summary.goals.size(), r.goals.size());
+    for (std::size_t k = 0; k < r.goals.size(); ++k) {
+      EXPECT_EQ(summary.goals[k].team, r.goals[k].team);
+      EXPECT_NEAR(summary.goals[k].time, r.goals[k].time, 0.05);
+    }
+    ASSERT_EQ(summary.halves.size(), 2u);
+    EXPECT_EQ(summary.halves[1].half, 2);
+    EXPECT_NEAR(summary.halves[1].time, 2.0, 0.05);
+    ASSERT_FALSE(summary.play_modes.empty());
+    EXPECT_EQ(summary.play_modes.back().mode, "GameOver");
+    EXPECT_NEAR(summary.end_time, r.game_time, 0.05);
     singles.push_back(r);
   }
   const auto expected = match::summarize(singles);
