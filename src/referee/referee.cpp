@@ -261,8 +261,15 @@ void Referee::update(GameState& game, sim::World& world, const std::vector<Playe
       if (is_set_piece(mode)) update_set_piece(game, world, players, mode, ball);
       break;
   }
-  // Fouls are called whenever the game is not paused (AutomaticSimpleReferee).
-  if (!paused(game.play_mode())) {
+  // Any move of the referee exempts a player from charging for a while (rcssserver3d's MoveAgent).
+  for (const sim::RobotId moved : repositioner_.take_moved()) {
+    for (const auto& p : players) {
+      if (p.robot == moved) fouls_.moved(p.side, p.unum);
+    }
+  }
+  // Fouls are called whenever the game is not paused (AutomaticSimpleReferee); after GameOver they no longer
+  // matter.
+  if (!paused(game.play_mode()) && game.play_mode() != PlayMode::GameOver) {
     std::vector<std::pair<Side, int>> touchers;
     for (const auto& t : touches) touchers.emplace_back(t.side, t.unum);
     fouls_.update(game, world, players, touchers);

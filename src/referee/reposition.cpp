@@ -171,6 +171,7 @@ int Repositioner::enforce(sim::World& world, std::vector<Spot>& all, Side side, 
     const double z = world.torso_pose(all[i].robot).translation().z();
     world.translate_robot(all[i].robot, Eigen::Vector3d(q.x(), q.y(), z));
     all[i].xy = q;
+    moved_.push_back(all[i].robot);
     ++moved;
   }
   return moved;

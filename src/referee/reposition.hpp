@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "protocol/side.hpp"
@@ -73,6 +74,9 @@ class Repositioner {
   int keep_opponents_away(sim::World& world, const std::vector<Player>& players, protocol::Side passer,
                           const Eigen::Vector3d& ball);
 
+  // The robots moved since the last call, in move order (the foul referee exempts them from charging).
+  std::vector<sim::RobotId> take_moved() { return std::exchange(moved_, {}); }
+
  private:
   // The players as this call has left them so far (moves update them). A move translates the robot, so
   // the rectangle keeps its offsets from the torso centre.
@@ -115,6 +119,7 @@ class Repositioner {
   sim::SimSpec spec_;
   RefereeRules rules_;
   std::mt19937_64 rng_;
+  std::vector<sim::RobotId> moved_;
 };
 
 }  // namespace kicklab::referee

@@ -75,6 +75,8 @@ constexpr std::array kEntries{
     Entry{"fouls", "charging_min_delta_ang_deg", &R::charging_min_delta_ang_deg, false},
     Entry{"fouls", "charging_min_coll_ball_dist", &R::charging_min_coll_ball_dist, false},
     Entry{"fouls", "charging_velocity_cycles", &R::charging_velocity_cycles, true},
+    Entry{"fouls", "charging_moved_exempt_time", &R::charging_moved_exempt_time, false},
+    Entry{"fouls", "fallen_side_margin", &R::fallen_side_margin, false},
     Entry{"fouls", "foul_on_self_collisions", &R::foul_on_self_collisions, false},
     Entry{"fouls", "self_collision_tolerance", &R::self_collision_tolerance, false},
     Entry{"fouls", "self_collision_joint_frozen_time", &R::self_collision_joint_frozen_time, false},
