@@ -232,6 +232,30 @@ TEST_F(ReplayTest, GarbageLineIsAnErrorNamingFileAndLine) {
   fs::remove(bad);
 }
 
+TEST_F(ReplayTest, SummaryListsFoulsAndHalfChangesTheStreamCarries) {
+  // The recording has neither: put a foul (index 1, type 2, left #5) and the second half into two updates.
+  auto lines = rec().messages;
+  const std::size_t foul_at = 60, half_at = 100;
+  ASSERT_GT(lines.size(), half_at);
+  ASSERT_EQ(lines[foul_at].rfind("((time ", 0), 0u) << lines[foul_at].substr(0, 40);
+  lines[foul_at].insert(1, "(foul 1 2 1 5)");
+  lines[half_at].insert(1, "(half 2)");
+  const auto file = temp_path("replay_test_foul.log.gz");
+  write_gz(file, lines);
+  const auto s = match::summarize_replay(file);
+  ASSERT_EQ(s.fouls.size(), 1u);
+  EXPECT_NEAR(s.fouls[0].time, rec().truth[foul_at].time, 1e-4);
+  EXPECT_EQ(s.fouls[0].foul.index, 1);
+  EXPECT_EQ(s.fouls[0].foul.type, 2);
+  EXPECT_EQ(s.fouls[0].foul.team, 1);
+  EXPECT_EQ(s.fouls[0].foul.unum, 5);
+  ASSERT_EQ(s.halves.size(), 2u);
+  EXPECT_EQ(s.halves[1].half, 2);
+  EXPECT_NEAR(s.halves[1].time, rec().truth[half_at].time, 1e-4);
+  EXPECT_EQ(match::to_json(s)["fouls"][0]["team"], "left");
+  fs::remove(file);
+}
+
 TEST(ReplayErrors, MissingFileAndUnterminatedLastLine) {
   EXPECT_THROW(match::summarize_replay(temp_path("no_such_replay.log.gz")), match::ReplayError);
   const auto file = temp_path("replay_test_unterminated.log");
