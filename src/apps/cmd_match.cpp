@@ -53,7 +53,8 @@ std::string label(const std::string& name, const std::string& cmd, const std::st
 }
 
 std::filesystem::path run_folder(const MatchArgs& a, const char* kind) {
-  return std::filesystem::path("runs") / fmt::format("{}-{}-vs-{}-s{}", kind, label(a.left_name, a.left_cmd, a.left),
+  return std::filesystem::path("runs") / fmt::format("{}-{}-vs-{}-s{}", kind,
+                                                     label(a.left_name, a.left_cmd, a.left),
                                                      label(a.right_name, a.right_cmd, a.right), a.seed);
 }
 
@@ -97,11 +98,13 @@ int play_one(const MatchArgs& a) {
   } else {
     fmt::print("{} (left) {} : {} {} (right){}\n", r.team_left, r.score_left, r.score_right, r.team_right,
                r.completed ? "" : "  [INCOMPLETE: no GameOver]");
-    fmt::print("seed {}, {:.2f} s of game time in {} cycles, {} foul(s)\n", r.seed, r.game_time, r.cycles, r.fouls);
+    fmt::print("seed {}, {:.2f} s of game time in {} cycles, {} foul(s)\n", r.seed, r.game_time, r.cycles,
+               r.fouls);
     if (r.goals.empty()) fmt::print("goals: none\n");
     if (!r.goals.empty()) fmt::print("goals:\n");
     for (const auto& g : r.goals) fmt::print("{}\n", goal_text(g, r));
-    fmt::print("wall time {:.1f} s ({:.2f}x real time)\n", r.wall_s, r.wall_s > 0 ? r.game_time / r.wall_s : 0.0);
+    fmt::print("wall time {:.1f} s ({:.2f}x real time)\n", r.wall_s,
+               r.wall_s > 0 ? r.game_time / r.wall_s : 0.0);
     fmt::print("replay: {}\n", r.replay.empty() ? "none (--no-replay)" : r.replay);
   }
   std::fflush(stdout);
@@ -110,8 +113,15 @@ int play_one(const MatchArgs& a) {
 
 // The flags every game of --games repeats (run_games adds --seed, --json and --replay).
 std::vector<std::string> game_flags(const MatchArgs& a) {
-  std::vector<std::string> f = {"--left", a.left, "--right", a.right, "--physics", a.physics,
-                                "--players", std::to_string(a.players), "--connect-timeout",
+  std::vector<std::string> f = {"--left",
+                                a.left,
+                                "--right",
+                                a.right,
+                                "--physics",
+                                a.physics,
+                                "--players",
+                                std::to_string(a.players),
+                                "--connect-timeout",
                                 fmt::format("{}", a.connect_timeout)};
   const auto add = [&f](const char* flag, const std::string& v) {
     if (!v.empty()) {
@@ -147,12 +157,13 @@ int play_many(const MatchArgs& a) {
     fmt::print("{}\n", match::to_json(s).dump());
   } else {
     for (const auto& r : s.results) {
-      fmt::print("seed {:4}: {} {} : {} {}{}\n", r.seed, r.team_left, r.score_left, r.score_right, r.team_right,
-                 r.completed ? "" : "  [incomplete]");
+      fmt::print("seed {:4}: {} {} : {} {}{}\n", r.seed, r.team_left, r.score_left, r.score_right,
+                 r.team_right, r.completed ? "" : "  [incomplete]");
     }
-    fmt::print("{} games ({} failed): goal difference {:+.3f} +- {:.3f} (left - right, mean +- s.e.)\n", s.games,
-               s.failed, s.goal_diff_mean, s.goal_diff_se);
-    fmt::print("left wins {}, draws {}, losses {}; wall time {:.1f} s\n", s.wins, s.draws, s.losses, s.wall_s);
+    fmt::print("{} games ({} failed): goal difference {:+.3f} +- {:.3f} (left - right, mean +- s.e.)\n",
+               s.games, s.failed, s.goal_diff_mean, s.goal_diff_se);
+    fmt::print("left wins {}, draws {}, losses {}; wall time {:.1f} s\n", s.wins, s.draws, s.losses,
+               s.wall_s);
     if (g.replay_dir) fmt::print("replays: {}\n", g.replay_dir->string());
   }
   std::fflush(stdout);
@@ -164,16 +175,21 @@ int play_many(const MatchArgs& a) {
 void register_match_command(CLI::App& app) {
   auto a = std::make_shared<MatchArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "match", "play a full game between two teams on the embedded simulator (sync mode, as fast as possible)");
-  cmd->add_option("--left", a->left, "left built-in team (a strategy: data/teams/<name>.toml)")->capture_default_str();
+      "match",
+      "play a full game between two teams on the embedded simulator (sync mode, as fast as possible)");
+  cmd->add_option("--left", a->left, "left built-in team (a strategy: data/teams/<name>.toml)")
+      ->capture_default_str();
   cmd->add_option("--right", a->right, "right built-in team")->capture_default_str();
   cmd->add_option("--left-cmd", a->left_cmd,
                   "external left team: a command run once per player by /bin/sh, with {host} {port} {unum} "
                   "{team} replaced");
   cmd->add_option("--right-cmd", a->right_cmd, "external right team (as --left-cmd)");
-  cmd->add_option("--left-name", a->left_name, "left team name ({team} of --left-cmd; default: the strategy)");
+  cmd->add_option("--left-name", a->left_name,
+                  "left team name ({team} of --left-cmd; default: the strategy)");
   cmd->add_option("--right-name", a->right_name, "right team name");
-  cmd->add_option("--players", a->players, "players per team")->capture_default_str()->check(CLI::Range(1, 11));
+  cmd->add_option("--players", a->players, "players per team")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 11));
   cmd->add_option("--seed", a->seed, "seed of every random choice (noise); --games: the first game's")
       ->capture_default_str();
   cmd->add_flag("--tcp", a->tcp, "built-in teams as one `kicklab player` process per player over TCP");
@@ -183,9 +199,10 @@ void register_match_command(CLI::App& app) {
   cmd->add_flag("--no-noise", a->no_noise, "switch off vision and beam noise");
   cmd->add_option("--half-time", a->half_time, "length of a half in s (rcssserver3d: 300)")
       ->check(CLI::Range(0.1, 1e6));
-  auto* replay = cmd->add_option("--replay", a->replay,
-                                 "replay file (--games: folder); default runs/match-<left>-vs-<right>-s<seed>/"
-                                 "replay.log.gz");
+  auto* replay =
+      cmd->add_option("--replay", a->replay,
+                      "replay file (--games: folder); default runs/match-<left>-vs-<right>-s<seed>/"
+                      "replay.log.gz");
   cmd->add_flag("--no-replay", a->no_replay, "write no replay")->excludes(replay);
   cmd->add_flag("--json", a->json, "print one JSON object instead of text");
   cmd->add_option("--games", a->games, "play this many games (seeds seed, seed+1, ...)")

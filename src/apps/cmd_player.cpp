@@ -61,7 +61,8 @@ std::optional<std::string> read_frame(asio::ip::tcp::socket& s) {
   if (ec == asio::error::eof || ec == asio::error::connection_reset) return std::nullopt;
   if (ec) throw asio::system_error(ec);
   const std::uint32_t n = protocol::read_length_prefix(prefix.data());
-  if (n > protocol::kMaxFrameLength) throw std::runtime_error(fmt::format("frame of {} bytes from the server", n));
+  if (n > protocol::kMaxFrameLength)
+    throw std::runtime_error(fmt::format("frame of {} bytes from the server", n));
   std::string payload(n, '\0');
   asio::read(s, asio::buffer(payload), ec);
   if (ec == asio::error::eof || ec == asio::error::connection_reset) return std::nullopt;
@@ -103,7 +104,9 @@ void register_player_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "player", "one built-in player over TCP (exits when the server closes the connection)");
   cmd->add_option("--host", args->host, "server address")->capture_default_str();
-  cmd->add_option("--port", args->port, "server agent port")->capture_default_str()->check(CLI::Range(1, 65535));
+  cmd->add_option("--port", args->port, "server agent port")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65535));
   cmd->add_option("--team", args->team, "team name sent in init")->capture_default_str();
   cmd->add_option("--unum", args->unum, "player number; beam spot and robot type from the team file")
       ->capture_default_str()

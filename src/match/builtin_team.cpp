@@ -91,8 +91,8 @@ TeamFormation load_team_file(const std::filesystem::path& file) {
       if (const auto why = referee::robot_type_refusal(types, s.robot_type, limits))
         p.fail("type", fmt::format("type {} breaks rcssserver3d's team limits: {}", s.robot_type, *why));
       if (!(beam.x() <= 0.0 && beam.x() >= -kHalfLength && std::abs(beam.y()) <= kHalfWidth))
-        p.fail("beam", fmt::format("({}, {}) is not in the own half (x in [-15, 0], |y| <= 10)", beam.x(),
-                                   beam.y()));
+        p.fail("beam",
+               fmt::format("({}, {}) is not in the own half (x in [-15, 0], |y| <= 10)", beam.x(), beam.y()));
       s.beam_x = beam.x();
       s.beam_y = beam.y();
       s.beam_rot_deg = beam.z();

@@ -29,7 +29,7 @@ struct PlayerSlot {
 struct TeamFormation {
   std::string strategy;  // the file's stem
   server::ScriptedAgentConfig::Behaviour behaviour = server::ScriptedAgentConfig::Behaviour::Stand;
-  std::vector<PlayerSlot> players;  // in unum order, 1..11
+  std::vector<PlayerSlot> players;         // in unum order, 1..11
   const PlayerSlot& slot(int unum) const;  // throws TeamError for an unum not in the file
 };
 

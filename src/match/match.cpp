@@ -125,8 +125,8 @@ class Progress {
     const auto& g = sim.game_state();
     const double left = total_ - g.time();
     const double eta = rate > 0 ? left / (rate * sim.spec().physics.cycle) : 0.0;
-    std::fprintf(stderr, "\rgame %6.1f s  %5.0f cycles/s  ETA %4.0f s  score %d:%d  %-16s", g.time(), rate, eta,
-                 g.score(Side::Left), g.score(Side::Right),
+    std::fprintf(stderr, "\rgame %6.1f s  %5.0f cycles/s  ETA %4.0f s  score %d:%d  %-16s", g.time(), rate,
+                 eta, g.score(Side::Left), g.score(Side::Right),
                  std::string(referee::play_mode_name(g.play_mode())).c_str());
     std::fflush(stderr);
     shown_ = true;
@@ -183,21 +183,21 @@ MatchResult play_match(const MatchConfig& config) {
     const auto start_team = [&](const TeamSpec& t, const std::string& name, Side side) {
       // A built-in team over TCP is `kicklab player` once per player; an external one its own command.
       const std::string command =
-          t.command ? *t.command
-                    : fmt::format("{} player --host {{host}} --port {{port}} --team {{team}} --unum {{unum}} "
-                                  "--strategy {}{}",
-                                  shell_quote(config.player_executable.empty()
-                                                  ? self
-                                                  : config.player_executable.string()),
-                                  shell_quote(t.strategy),
-                                  config.data_dir.empty() ? ""
-                                                          : " --data-dir " + shell_quote(config.data_dir.string()));
+          t.command
+              ? *t.command
+              : fmt::format(
+                    "{} player --host {{host}} --port {{port}} --team {{team}} --unum {{unum}} "
+                    "--strategy {}{}",
+                    shell_quote(config.player_executable.empty() ? self : config.player_executable.string()),
+                    shell_quote(t.strategy),
+                    config.data_dir.empty() ? "" : " --data-dir " + shell_quote(config.data_dir.string()));
       for (int u = 1; u <= t.players; ++u) {
         processes.start(substitute_player_command(command, "127.0.0.1", field.port(), u, name),
                         fmt::format("{} team '{}' player {}", protocol::side_name_lower(side), name, u));
       }
-      const bool all = field.run_until(
-          [&](const server::Simulation& s) { return arrived(s, side) >= t.players; }, config.connect_timeout_s);
+      const bool all =
+          field.run_until([&](const server::Simulation& s) { return arrived(s, side) >= t.players; },
+                          config.connect_timeout_s);
       if (!all) {
         std::string exits;
         for (const auto& e : processes.reap()) exits += "; " + PlayerProcesses::describe(e);
@@ -245,10 +245,9 @@ MatchResult play_match(const MatchConfig& config) {
         sim.receive_trainer("(kickOff Left)", "match");
         first_kick = true;
       } else if (!all_here_cycle && sim.server_time() - loop_start_time > config.connect_timeout_s) {
-        throw std::runtime_error(fmt::format("players missing after {:.0f} s: left {} of {}, right {} of {}",
-                                             config.connect_timeout_s, arrived(sim, Side::Left),
-                                             config.left.players, arrived(sim, Side::Right),
-                                             config.right.players));
+        throw std::runtime_error(fmt::format(
+            "players missing after {:.0f} s: left {} of {}, right {} of {}", config.connect_timeout_s,
+            arrived(sim, Side::Left), config.left.players, arrived(sim, Side::Right), config.right.players));
       }
     } else if (!second_kick && g.half() == 2 && g.play_mode() == PlayMode::BeforeKickOff) {
       if (!half_time_seen) half_time_seen = sim.server_time();
@@ -276,7 +275,8 @@ MatchResult play_match(const MatchConfig& config) {
   const auto& g = sim.game_state();
   r.score_left = g.score(Side::Left);
   r.score_right = g.score(Side::Right);
-  for (const auto& goal : sim.referee().goals()) r.goals.push_back(GoalEvent{goal.game_time, goal.team, goal.unum});
+  for (const auto& goal : sim.referee().goals())
+    r.goals.push_back(GoalEvent{goal.game_time, goal.team, goal.unum});
   r.fouls = static_cast<int>(sim.referee().fouls().size());
   r.cycles = sim.cycles();
   r.game_time = g.time();
@@ -293,7 +293,8 @@ MatchResult play_match(const MatchConfig& config) {
 nlohmann::json to_json(const MatchResult& r) {
   nlohmann::json goals = nlohmann::json::array();
   for (const auto& g : r.goals) {
-    goals.push_back({{"time", g.time}, {"team", std::string(protocol::side_name_lower(g.team))}, {"unum", g.unum}});
+    goals.push_back(
+        {{"time", g.time}, {"team", std::string(protocol::side_name_lower(g.team))}, {"unum", g.unum}});
   }
   return {{"team_left", r.team_left},
           {"team_right", r.team_right},

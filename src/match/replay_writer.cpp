@@ -14,13 +14,14 @@ gzFile gz(void* f) { return static_cast<gzFile>(f); }
 }  // namespace
 
 ReplayWriter::ReplayWriter(const std::filesystem::path& path, int level) : path_(path) {
-  if (level < 1 || level > 9) throw ReplayWriteError(fmt::format("replay {}: gzip level {} is not 1..9", path.string(), level));
+  if (level < 1 || level > 9)
+    throw ReplayWriteError(fmt::format("replay {}: gzip level {} is not 1..9", path.string(), level));
   const std::string mode = fmt::format("wb{}", level);
   errno = 0;
   file_ = gzopen(path.c_str(), mode.c_str());
   if (file_ == nullptr) {
     throw ReplayWriteError(fmt::format("replay {}: cannot create ({})", path.string(),
-                                  errno != 0 ? std::strerror(errno) : "out of memory"));
+                                       errno != 0 ? std::strerror(errno) : "out of memory"));
   }
   gzbuffer(gz(file_), 1u << 18);  // fewer, larger writes
 }
@@ -49,7 +50,7 @@ void ReplayWriter::close() {
   file_ = nullptr;
   if (failed_ || rc != Z_OK) {
     throw ReplayWriteError(fmt::format("replay {}: write failed ({})", path_.string(),
-                                  !detail.empty() ? detail : fmt::format("gzclose {}", rc)));
+                                       !detail.empty() ? detail : fmt::format("gzclose {}", rc)));
   }
 }
 

@@ -24,7 +24,7 @@ class ReplayWriter {
   ReplayWriter& operator=(const ReplayWriter&) = delete;
 
   void write(std::string_view message);  // one monitor message, without its length prefix
-  void close();                          // flushes; throws ReplayWriteError when the file could not be written
+  void close();  // flushes; throws ReplayWriteError when the file could not be written
   std::size_t messages() const { return messages_; }
   std::size_t bytes_in() const { return bytes_in_; }  // uncompressed, with the newlines
 

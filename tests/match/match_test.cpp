@@ -1,5 +1,7 @@
 // Full games through play_match and the kicklab binary: halves, kick-offs, GameOver, goals, replays that
 // repeat byte for byte, built-in teams over TCP, external team commands and the errors of bad teams.
+#include "match/match.hpp"
+
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -10,15 +12,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "match/builtin_team.hpp"
-#include "match/match.hpp"
 #include "match/player_processes.hpp"
 #include "referee/play_mode.hpp"
 #include "shared_dir.hpp"
@@ -319,10 +319,12 @@ TEST(MatchTeams, TeamFileErrorsNameTheFileAndTheKey) {
   const std::string unknown = error_of("unknown_key.toml", team_file(players_of_types(legal), "speed = 3\n"));
   EXPECT_NE(unknown.find("unknown_key.toml"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("speed"), std::string::npos) << unknown;
-  const std::string eight = error_of("eight.toml", team_file(players_of_types({0, 0, 0, 0, 0, 0, 0, 0, 1, 2, 3})));
+  const std::string eight =
+      error_of("eight.toml", team_file(players_of_types({0, 0, 0, 0, 0, 0, 0, 0, 1, 2, 3})));
   EXPECT_NE(eight.find("player[7].type"), std::string::npos) << eight;
   // Types 0 and 1 together at most 9: the 10th of them is refused.
-  const std::string two_types = error_of("two.toml", team_file(players_of_types({0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 2})));
+  const std::string two_types =
+      error_of("two.toml", team_file(players_of_types({0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 2})));
   EXPECT_NE(two_types.find("player[9].type"), std::string::npos) << two_types;
   const std::string ten = error_of("ten.toml", team_file(players_of_types({0, 0, 0, 1, 1, 2, 2, 3, 3, 4})));
   EXPECT_NE(ten.find("10 players"), std::string::npos) << ten;
@@ -335,8 +337,8 @@ TEST(MatchTeams, TeamFileErrorsNameTheFileAndTheKey) {
 // --- processes ------------------------------------------------------------------------------------------
 
 TEST(MatchProcesses, CommandPlaceholdersAreReplacedEverywhere) {
-  EXPECT_EQ(kicklab::match::substitute_player_command("run {host}:{port} -u {unum} -t {team} {unum}", "127.0.0.1",
-                                                      3100, 7, "Foo"),
+  EXPECT_EQ(kicklab::match::substitute_player_command("run {host}:{port} -u {unum} -t {team} {unum}",
+                                                      "127.0.0.1", 3100, 7, "Foo"),
             "run 127.0.0.1:3100 -u 7 -t Foo 7");
   EXPECT_EQ(kicklab::match::shell_quote("it's"), "'it'\\''s'");
 }
@@ -346,7 +348,8 @@ TEST(MatchProcesses, CommandPlaceholdersAreReplacedEverywhere) {
 TEST(MatchBinary, BuiltInTeamsOverTcpPlayAShortGame) {
   if (binary_missing()) GTEST_SKIP() << "kicklab not built";
   const fs::path replay = temp_path("tcp.log.gz");
-  const ProcessOutput r = kicklab("match --tcp --physics fast --half-time 1 --seed 3 --json --replay " + replay.string());
+  const ProcessOutput r =
+      kicklab("match --tcp --physics fast --half-time 1 --seed 3 --json --replay " + replay.string());
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = last_json(r.out);
   EXPECT_TRUE(j.at("completed").get<bool>()) << r.out;
@@ -366,8 +369,9 @@ TEST(MatchBinary, ExternalLeftCommandIsStartedOncePerPlayerWithItsPlaceholdersRe
   // Each player leaves a file named after its {team} and {unum}, then plays as `kicklab player`.
   const std::string cmd = "echo {host} {port} > " + marks.string() + "/{team}-{unum}; exec " + kicklab_bin +
                           " player --host {host} --port {port} --team {team} --unum {unum} --strategy wiggle";
-  const ProcessOutput r = kicklab("match --left-cmd " + kicklab::match::shell_quote(cmd) +
-                        " --left-name Ext --right stand --players 4 --physics fast --half-time 1 --json --no-replay");
+  const ProcessOutput r =
+      kicklab("match --left-cmd " + kicklab::match::shell_quote(cmd) +
+              " --left-name Ext --right stand --players 4 --physics fast --half-time 1 --json --no-replay");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = last_json(r.out);
   EXPECT_TRUE(j.at("completed").get<bool>()) << r.out;
@@ -389,11 +393,13 @@ TEST(MatchBinary, TeamThatNeverConnectsFailsNamingItAndItsProcessesAreStopped) {
   const fs::path pids = temp_path("silent_pids");
   fs::create_directories(pids);
   const std::string cmd = "echo $$ > " + pids.string() + "/{unum}; exec sleep 60";
-  const ProcessOutput r = kicklab("match --right-cmd " + kicklab::match::shell_quote(cmd) +
-                        " --right-name Silent --players 2 --physics fast --half-time 1 --connect-timeout 1.5 "
-                        "--no-replay");
+  const ProcessOutput r =
+      kicklab("match --right-cmd " + kicklab::match::shell_quote(cmd) +
+              " --right-name Silent --players 2 --physics fast --half-time 1 --connect-timeout 1.5 "
+              "--no-replay");
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("right team 'Silent': 0 of 2 players arrived within 1.5 s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("right team 'Silent': 0 of 2 players arrived within 1.5 s"), std::string::npos)
+      << r.out;
   int checked = 0;
   for (const auto& e : fs::directory_iterator(pids)) {
     std::ifstream in(e.path());
@@ -417,7 +423,8 @@ TEST(MatchBinary, BadFlagsAndBadTeamsGiveClearErrors) {
   EXPECT_NE(both.out.find("excludes"), std::string::npos) << both.out;
   const ProcessOutput team = kicklab("match --left dance --no-replay");
   EXPECT_EQ(team.status, 1);
-  EXPECT_NE(team.out.find("unknown team strategy 'dance' (known: stand, wiggle"), std::string::npos) << team.out;
+  EXPECT_NE(team.out.find("unknown team strategy 'dance' (known: stand, wiggle"), std::string::npos)
+      << team.out;
 }
 
 }  // namespace
