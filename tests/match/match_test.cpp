@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -341,6 +342,42 @@ TEST(MatchProcesses, CommandPlaceholdersAreReplacedEverywhere) {
                                                       "127.0.0.1", 3100, 7, "Foo"),
             "run 127.0.0.1:3100 -u 7 -t Foo 7");
   EXPECT_EQ(kicklab::match::shell_quote("it's"), "'it'\\''s'");
+}
+
+TEST(MatchProcesses, StopAllEndsPlayersThatIgnoreTermination) {
+  kicklab::match::PlayerProcesses p;
+  const pid_t quiet = p.start("exit 3", "quiet");
+  const pid_t stubborn = p.start("trap '' TERM; while :; do sleep 0.05; done", "stubborn");
+  ASSERT_GT(quiet, 0);
+  ASSERT_GT(stubborn, 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  p.stop_all(std::chrono::milliseconds(200));
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(p.running(), 0u);
+  EXPECT_EQ(::kill(stubborn, 0), -1);  // SIGKILLed after two grace periods, and reaped
+  EXPECT_GT(s, 0.35);
+  EXPECT_LT(s, 5.0);
+}
+
+TEST(MatchPlayer, BeamsOnItsSecondPerceptionAndAgainWhenBeamingIsAllowedAgain) {
+  const auto team = kicklab::match::load_team("stand");
+  kicklab::match::BuiltinPlayer p(kicklab::match::player_config(team, 2, "T"));
+  const auto gs = [](const std::string& mode) {
+    return "(time (now 1.00))(GS (sl 0) (sr 0) (t 0.00) (pm " + mode + "))";
+  };
+  EXPECT_EQ(p.connect(), "(scene rsg/agent/nao/nao.rsg)");  // #2 is type 0
+  EXPECT_EQ(p.act(gs("BeforeKickOff")).rfind("(init (unum 2)(teamname T))", 0), 0u);
+  EXPECT_EQ(p.act(gs("BeforeKickOff")).rfind("(beam -10.00 -5.00 0.00)", 0), 0u);
+  EXPECT_EQ(p.act(gs("BeforeKickOff")).find("(beam"), std::string::npos);  // once per beaming phase
+  EXPECT_EQ(p.act(gs("PlayOn")).find("(beam"), std::string::npos);
+  const std::string after_goal = p.act(gs("Goal_Left"));
+  EXPECT_EQ(after_goal.rfind("(beam -10.00 -5.00 0.00)", 0), 0u) << after_goal;
+  EXPECT_NE(after_goal.find("(he1 0.000)"), std::string::npos) << after_goal;  // stand: joints held
+  EXPECT_EQ(after_goal.substr(after_goal.size() - 5), "(syn)");
+  EXPECT_EQ(p.act(gs("Goal_Left")).find("(beam"), std::string::npos);
+  EXPECT_EQ(p.act(gs("KickOff_Right")).find("(beam"), std::string::npos);
+  EXPECT_EQ(kicklab::match::perceived_play_mode(gs("corner_kick_left")), "corner_kick_left");
+  EXPECT_EQ(kicklab::match::perceived_play_mode("(time (now 1.00))"), "");
 }
 
 // --- the kicklab binary ---------------------------------------------------------------------------------
