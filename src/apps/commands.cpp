@@ -6,12 +6,14 @@ void register_server_command(CLI::App& app);  // cmd_server.cpp
 void register_bench_command(CLI::App& app);   // cmd_bench.cpp
 void register_match_command(CLI::App& app);   // cmd_match.cpp
 void register_player_command(CLI::App& app);  // cmd_player.cpp
+void register_replay_command(CLI::App& app);  // cmd_replay.cpp
 
 void register_commands(CLI::App& app) {
   register_server_command(app);
   register_bench_command(app);
   register_match_command(app);
   register_player_command(app);
+  register_replay_command(app);
 }
 
 }  // namespace kicklab::apps
