@@ -45,8 +45,10 @@ std::string scripted_scene(const ScriptedAgentConfig& c);
 std::string scripted_reply(const ScriptedAgentConfig& c, std::size_t perception_index);
 
 // Robot types by place in a team (unum - 1) that keep rcssserver3d's limits (at most 7 of one type, at least
-// 3 types, any two types together at most 9; rcssserver3d.md 3.4) whatever the team's size.
-inline constexpr int kLegalTeamTypes[11] = {0, 1, 2, 3, 4, 0, 1, 2, 3, 4, 0};
+// 3 types, any two types together at most 9; rcssserver3d.md 3.4) whatever the team's size. No type 4: its
+// toes double the foot contacts and a standing type-4 Nao costs about twice the physics of the others
+// (22 robots with four of type 4: 129 cycles/s exact instead of 159).
+inline constexpr int kLegalTeamTypes[11] = {0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2};
 
 // Parses an --inprocess list: comma-separated "<behaviour>[:<count>]" items, e.g. "stand", "stand:22",
 // "wiggle:2,stand:3". Agents alternate between two teams only once the first 11 are placed: the first 11
