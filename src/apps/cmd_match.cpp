@@ -17,6 +17,7 @@
 #include "match/games.hpp"
 #include "match/match.hpp"
 #include "protocol/side.hpp"
+#include "referee/rules.hpp"
 
 namespace kicklab::apps {
 
@@ -35,6 +36,7 @@ struct MatchArgs {
   std::string physics = "exact";
   bool no_noise = false;
   std::optional<double> half_time;
+  std::string rules_file;
   std::string replay;
   bool no_replay = false;
   bool json = false;
@@ -72,6 +74,14 @@ match::MatchConfig to_config(const MatchArgs& a) {
   c.tcp = a.tcp;
   c.physics = a.physics == "fast" ? sim::PhysicsMode::Fast : sim::PhysicsMode::Exact;
   c.noise = !a.no_noise;
+  // rcssserver3d's rules, a file over them, then --half-time over that.
+  if (!a.rules_file.empty()) {
+    try {
+      c.rules = referee::load_referee_rules(a.rules_file);
+    } catch (const referee::RulesError& e) {
+      throw CLI::ValidationError("--rules", e.what());
+    }
+  }
   if (a.half_time) c.rules.half_time = *a.half_time;
   c.connect_timeout_s = a.connect_timeout;
   c.progress = !a.json;
@@ -133,6 +143,7 @@ std::vector<std::string> game_flags(const MatchArgs& a) {
   add("--right-cmd", a.right_cmd);
   add("--left-name", a.left_name);
   add("--right-name", a.right_name);
+  add("--rules", a.rules_file);
   if (a.half_time) add("--half-time", fmt::format("{}", *a.half_time));
   if (a.tcp) f.push_back("--tcp");
   if (a.no_noise) f.push_back("--no-noise");
@@ -199,6 +210,9 @@ void register_match_command(CLI::App& app) {
   cmd->add_flag("--no-noise", a->no_noise, "switch off vision and beam noise");
   cmd->add_option("--half-time", a->half_time, "length of a half in s (rcssserver3d: 300)")
       ->check(CLI::Range(0.1, 1e6));
+  cmd->add_option("--rules", a->rules_file,
+                  "referee rules over rcssserver3d's (a TOML file like data/referee/rcssserver3d.toml)")
+      ->check(CLI::ExistingFile);
   auto* replay =
       cmd->add_option("--replay", a->replay,
                       "replay file (--games: folder); default runs/match-<left>-vs-<right>-s<seed>/"
