@@ -2,6 +2,7 @@
 // script that answers `match ... --seed S --json` with a prepared result, so spawning, parallelism, failures
 // and seed order are tested on their own), and `kicklab match --games 4 --jobs 2` end to end against the
 // same seeds played one by one.
+#include "temp_file.hpp"
 #include "match/games.hpp"
 
 #include <gtest/gtest.h>
@@ -98,7 +99,7 @@ TEST(GamesSummary, OneGameHasNoStandardErrorAndNoGamesAreZeros) {
 // stderr, seed 4 prints something that is not JSON.
 class FakeKicklab {
  public:
-  FakeKicklab() : dir_(fs::path(::testing::TempDir()) / "fake_kicklab") {
+  FakeKicklab() : dir_(kicklab::testing::unique_temp_path("fake_kicklab")) {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     script_ = dir_ / "kicklab";
@@ -225,7 +226,7 @@ TEST(RunGames, MissingExecutableFailsEveryGameWithoutThrowing) {
   match::GamesConfig c;
   c.games = 2;
   c.jobs = 2;
-  c.executable = fs::path(::testing::TempDir()) / "no_such_kicklab";
+  c.executable = kicklab::testing::unique_temp_path("no_such_kicklab");
   auto previous = spdlog::default_logger();
   std::ostringstream quiet;
   spdlog::set_default_logger(
@@ -263,7 +264,7 @@ std::string read_bytes(const fs::path& file) {
 TEST(KicklabMatchGames, FourGamesOnTwoJobsMatchTheSameSeedsPlayedOneByOne) {
   const auto binary = kicklab::testing::binary_dir() / "kicklab";
   if (!fs::exists(binary)) GTEST_SKIP() << binary << " not built";
-  const fs::path dir = fs::path(::testing::TempDir()) / "games_e2e";
+  const fs::path dir = kicklab::testing::unique_temp_path("games_e2e");
   fs::remove_all(dir);
   fs::create_directories(dir);
   // Halves of 2 s keep the test short: the score rules (kick-offs, GameOver) are the same as in 300 s.

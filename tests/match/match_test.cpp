@@ -81,7 +81,7 @@ std::string read_bytes(const fs::path& p) {
 }
 
 fs::path temp_path(const std::string& name) {
-  const fs::path p = fs::path(::testing::TempDir()) / name;
+  const fs::path p = kicklab::testing::unique_temp_path(name);
   fs::remove_all(p);
   return p;
 }

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "temp_file.hpp"
 #include "match/replay_reader.hpp"
 #include "match/replay_server.hpp"
 #include "match/replay_summary.hpp"
@@ -48,7 +49,7 @@ struct Recording {
   std::vector<FrameTruth> truth;
 };
 
-fs::path temp_path(const std::string& name) { return fs::path(::testing::TempDir()) / name; }
+fs::path temp_path(const std::string& name) { return kicklab::testing::unique_temp_path(name); }
 
 void write_gz(const fs::path& file, const std::vector<std::string>& lines) {
   gzFile gz = gzopen(file.c_str(), "wb");
