@@ -100,6 +100,16 @@ Simulation::Simulation(SimulationOptions options)
   referee_ = std::make_unique<referee::Referee>(spec_, rules, derived_rng(options_.seed, 1)());
   try {
     monitor_ = std::make_unique<sim::MonitorScene>(sim::default_monitor_scene_data(options_.data_dir));
+    // The header's rule parameters say the rules this game is played with (e.g. a shorter half).
+    for (auto& [name, value] : monitor_->game().parameters) {
+      if (name == "RuleHalfTime") value = rules.half_time;
+      if (name == "RuleGoalPauseTime") value = rules.goal_pause;
+      if (name == "RuleKickInPauseTime") value = rules.kick_in_pause;
+      if (name == "FreeKickDistance") value = rules.free_kick_distance;
+      if (name == "AgentRadius") value = rules.agent_radius;
+      if (name == "PassModeMinOppBallDist") value = rules.pass_mode_min_opp_ball_dist;
+      if (name == "PassModeDuration") value = rules.pass_mode_duration;
+    }
   } catch (const std::exception& e) {
     spdlog::error("monitor scene data: {}; the monitor port sends nothing", e.what());
   }

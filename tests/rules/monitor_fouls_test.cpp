@@ -52,5 +52,17 @@ TEST(MonitorStream, APassModesScoreWaitIsSentWhileItRuns) {
   EXPECT_EQ(count(messages, "pass_mode_score_wait_right"), 0u);
 }
 
+TEST(MonitorStream, TheHeaderCarriesTheRulesTheGameIsPlayedWith) {
+  referee::RefereeRules rules;
+  rules.half_time = 20.0;
+  Scene s({{Side::Left, 2, 0, -5.0, 0.0}}, 1, false, rules);
+  std::vector<std::string> messages;
+  s.sim().set_monitor_sink([&](const std::string& m, bool) { messages.push_back(m); });
+  s.run_cycles(2);
+  ASSERT_FALSE(messages.empty());
+  EXPECT_NE(messages.front().find("(RuleHalfTime 20)"), std::string::npos);
+  EXPECT_NE(messages.front().find("(RuleGoalPauseTime 3)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace kicklab::rules_test
