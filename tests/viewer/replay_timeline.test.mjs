@@ -36,7 +36,8 @@ test('seeking by frame and by time gives the state of a sequential decode', () =
   assert.equal(tl.frameAtTime(99), 200);
   assert.deepEqual(tl.goals, [150]);
   assert.equal(tl.nextGoalFrame(0), 75);
-  assert.equal(tl.nextGoalFrame(75), null);
+  assert.equal(tl.nextGoalFrame(75), 150); // within the lead: to the goal itself
+  assert.equal(tl.nextGoalFrame(150), null);
   assert.equal(tl.goto(-5), 0);
   assert.equal(tl.goto(1e9), 200);
 });
@@ -58,9 +59,13 @@ test('seeking through the recorded three-agent game (several full states) matche
   const expected = [];
   for (const line of tl.lines) {
     seq.apply(line);
-    expected.push({ world: Array.from(seq.worldAll()), time: seq.predicates.time, mode: seq.predicates.playMode });
+    expected.push({ world: Array.from(seq.worldAll()), time: seq.predicates.time, mode: seq.predicates.playMode, score: seq.predicates.scoreLeft });
   }
   assert.equal(tl.goals.length, 1);
+  const g = tl.goals[0]; // the left team's goal: the score goes from 0 to 1 there
+  assert.deepEqual([expected[g - 1].score, expected[g].score], [0, 1]);
+  assert.equal(tl.nextGoalFrame(g), null);
+  assert.ok(tl.nextGoalFrame(0) > 0 && tl.nextGoalFrame(0) <= g);
   for (const f of [259, 0, 130, 129, 21, 20, 19, 200, 1, tl.goals[0]]) {
     tl.goto(f);
     assert.equal(tl.decoder.predicates.time, expected[f].time, `frame ${f}`);

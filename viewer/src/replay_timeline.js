@@ -81,12 +81,12 @@ export class ReplayTimeline {
     return lo;
   }
 
-  // Where "next goal" jumps from frame `from`: `leadFrames` before the next score change, so the shot
-  // is seen; null when no goal is ahead.
+  // Where "next goal" jumps from frame `from`: `leadFrames` before the next score change, so the shot is
+  // seen, or the score change itself when that lead is already behind; null when no goal is ahead.
   nextGoalFrame(from, leadFrames = 75) {
     for (const g of this.goals) {
-      const target = Math.max(0, g - leadFrames);
-      if (target > from) return target;
+      if (g - leadFrames > from) return g - leadFrames;
+      if (g > from) return g;
     }
     return null;
   }

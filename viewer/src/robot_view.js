@@ -57,7 +57,7 @@ export class RobotView {
     this.labels = new Map(); // "left 7" -> texture, reused across full states
     this.robots = []; // per robot: {meshes: [...], label}
     this.structure = null; // the layout the meshes were made for
-    this.ball = new THREE.Mesh(new THREE.SphereGeometry(1, 24, 16), new THREE.MeshLambertMaterial({ color: 0xffffff }));
+    this.ball = new THREE.Mesh(new THREE.SphereGeometry(1, 24, 16), new THREE.MeshLambertMaterial({ color: 0xffffff, emissive: 0x808080 }));
     this.ball.visible = false;
     scene.add(this.ball);
   }
