@@ -37,6 +37,7 @@ const view = {
   timeline: null,
   controls: null,
   liveMessages: 0,
+  connected: false, // live: the WebSocket is open
   field: null,
   fieldKey: '',
   players: '',
@@ -130,6 +131,7 @@ function summary() {
     frame: view.timeline ? view.timeline.frame : view.liveMessages - 1,
     frameCount: frameCount(),
     camera: cameras.mode,
+    connected: view.connected,
     clock: byId('clock').textContent,
     error: byId('error').hidden ? null : byId('error').textContent,
     ...(s && {
@@ -259,6 +261,7 @@ async function start() {
         }
       },
       (connected) => {
+        view.connected = connected;
         hud.status(`live ${view.name}: ${connected ? 'connected' : 'disconnected, retrying'}`);
         // A new connection starts with a full state again: drop the old one's scene.
         if (connected) view.decoder = new MonitorDecoder();
