@@ -7,6 +7,7 @@ void register_bench_command(CLI::App& app);   // cmd_bench.cpp
 void register_match_command(CLI::App& app);   // cmd_match.cpp
 void register_player_command(CLI::App& app);  // cmd_player.cpp
 void register_replay_command(CLI::App& app);  // cmd_replay.cpp
+void register_view_command(CLI::App& app);    // cmd_view.cpp
 
 void register_commands(CLI::App& app) {
   register_server_command(app);
@@ -14,6 +15,7 @@ void register_commands(CLI::App& app) {
   register_match_command(app);
   register_player_command(app);
   register_replay_command(app);
+  register_view_command(app);
 }
 
 }  // namespace kicklab::apps

@@ -23,12 +23,14 @@ const std::map<std::string, std::set<std::string>>& allowed() {
       {"referee", {"sexp", "protocol", "robot", "sim"}},
       {"server", {"sexp", "protocol", "robot", "sim", "referee"}},
       {"match", {"sexp", "protocol", "robot", "sim", "referee", "server", "agent"}},
+      {"web", {"sexp", "protocol", "robot", "sim", "referee", "server", "match"}},
       {"agent", {"sexp", "protocol", "robot"}},
       {"opt", {}},
       {"tasks", {"sexp", "protocol", "robot", "sim", "referee", "server", "match", "agent", "opt"}},
       {"experiments", {"sexp", "protocol", "robot", "sim", "referee", "server", "match", "agent", "opt", "tasks"}},
       {"apps",
-       {"sexp", "protocol", "robot", "sim", "referee", "server", "match", "agent", "opt", "tasks", "experiments"}},
+       {"sexp", "protocol", "robot", "sim", "referee", "server", "match", "web", "agent", "opt", "tasks",
+        "experiments"}},
   };
   return table;
 }
