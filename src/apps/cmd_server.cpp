@@ -19,6 +19,11 @@
 #include "referee/play_mode.hpp"
 #include "server/scripted_agent.hpp"
 #include "server/server.hpp"
+#include "web/viewer_server.hpp"
+
+#ifndef KICKLAB_VIEWER_DIR
+#define KICKLAB_VIEWER_DIR "viewer"
+#endif
 
 namespace kicklab::apps {
 
@@ -59,6 +64,8 @@ struct ServerArgs {
   std::string inprocess;
   double duration = 0.0;
   bool no_listen = false;
+  std::optional<int> http;  // the browser viewer's port, when given
+  std::string viewer_dir = KICKLAB_VIEWER_DIR;
 };
 
 // Set by SIGINT/SIGTERM; the server polls it through a timer-free check between cycles.
@@ -110,6 +117,26 @@ int run_server(const ServerArgs& a) {
     fmt::print("kicklab server: agents on {}:{}, monitors on {}:{}, {} mode, seed {}\n", o.bind,
                srv->agent_port(), o.bind, srv->monitor_port(), o.sync ? "sync" : "real-time", a.seed);
     std::fflush(stdout);
+  }
+  // The browser viewer: every monitor frame of the simulation, beside the TCP monitors.
+  std::unique_ptr<web::ViewerServer> viewer;
+  if (a.http) {
+    web::ViewerOptions v;
+    v.bind = a.bind;
+    v.port = static_cast<std::uint16_t>(*a.http);
+    v.static_dir = a.viewer_dir;
+    v.mode = web::ViewerMode::Live;
+    v.name = fmt::format("kicklab server (seed {})", a.seed);
+    v.log = [](std::string_view line) { spdlog::info("viewer: {}", line); };
+    viewer = std::make_unique<web::ViewerServer>(v);
+    viewer->start();
+    fmt::print("kicklab server: viewer at {}\n", viewer->url());
+    std::fflush(stdout);
+    srv->set_monitor_observer([&viewer, &srv](const std::string& message, bool full_state) {
+      viewer->publish(message, full_state);
+      // A page that just connected gets the kept full state, then a fresh one with the next frame.
+      if (viewer->take_full_state_request()) srv->simulation().request_full_state();
+    });
   }
   std::vector<server::AgentId> ids;
   for (const auto& c : agents)
@@ -210,6 +237,11 @@ void register_server_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e9));
   cmd->add_flag("--no-listen", args->no_listen, "open no sockets (in-process agents only)");
+  cmd->add_option("--http", args->http,
+                  "serve the browser viewer on this HTTP port and stream the game to it (0 = any free port)")
+      ->check(CLI::Range(0, 65535));
+  cmd->add_option("--viewer-dir", args->viewer_dir, "the built viewer page (npm run build in viewer/)")
+      ->capture_default_str();
   cmd->callback([args] {
     try {
       finish(run_server(*args));

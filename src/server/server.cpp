@@ -104,11 +104,10 @@ void Server::accept_monitor() {
       auto session = std::make_shared<Session>(std::move(socket), peer);
       const std::uint64_t id = next_monitor_++;
       monitors_[id] = session;
-      if (monitors_.size() == 1) {
+      if (monitors_.size() == 1 && !monitor_observer_) {
         // Monitor text is built only while someone watches.
-        sim_.set_monitor_sink([this](const std::string& message, bool) {
-          for (auto& [mid, m] : monitors_) m->send(message);
-        });
+        sim_.set_monitor_sink(
+            [this](const std::string& message, bool full) { send_to_monitors(message, full); });
       }
       sim_.request_full_state();  // the next monitor frame is a full state (for everyone)
       session->start(Session::Handlers{
@@ -123,11 +122,25 @@ void Server::accept_monitor() {
               sim_.fault_log().report(peer, what + "; dropped");
             }
             monitors_.erase(id);
-            if (monitors_.empty()) sim_.set_monitor_sink(nullptr);
+            if (monitors_.empty() && !monitor_observer_) sim_.set_monitor_sink(nullptr);
           }});
     }
     if (monitor_acceptor_->is_open()) accept_monitor();
   });
+}
+
+void Server::send_to_monitors(const std::string& message, bool full_state) {
+  for (auto& [mid, m] : monitors_) m->send(message);
+  if (monitor_observer_) monitor_observer_(message, full_state);
+}
+
+void Server::set_monitor_observer(Simulation::MonitorSink observer) {
+  monitor_observer_ = std::move(observer);
+  if (monitor_observer_ || !monitors_.empty()) {
+    sim_.set_monitor_sink([this](const std::string& message, bool full) { send_to_monitors(message, full); });
+  } else {
+    sim_.set_monitor_sink(nullptr);
+  }
 }
 
 void Server::drop_agent(AgentId id, const std::string& why) {

@@ -80,6 +80,10 @@ class Server {
   // From any thread: makes run() return soon.
   void stop();
 
+  // Also gets every monitor frame (message, is_full_state) while set, whether or not a TCP monitor is
+  // connected: the browser viewer (src/web) beside RoboViz. Null removes it. Call between runs.
+  void set_monitor_observer(Simulation::MonitorSink observer);
+
   std::size_t agent_connections() const { return agent_sessions_.size(); }
   std::size_t monitor_connections() const { return monitors_.size(); }
 
@@ -90,6 +94,7 @@ class Server {
   bool wait_for_barrier(Clock::time_point give_up);
   void housekeeping(Clock::time_point now);
   void serve_until(Clock::time_point t);
+  void send_to_monitors(const std::string& message, bool full_state);
 
   ServerOptions options_;
   Simulation sim_;
@@ -100,6 +105,7 @@ class Server {
   std::map<AgentId, std::shared_ptr<Session>> agent_sessions_;
   std::map<std::uint64_t, std::shared_ptr<Session>> monitors_;
   std::uint64_t next_monitor_ = 1;
+  Simulation::MonitorSink monitor_observer_;
   std::atomic<bool> stop_{false};
   Clock::time_point next_tick_{};
   Clock::time_point last_housekeeping_{};

@@ -1,5 +1,6 @@
-// `kicklab view FILE --http 0` through the binary: the URL on the first line of stdout, the API behind it,
-// a clean exit on SIGTERM; a damaged replay named on stderr, given to the page as 422, and exit code 1.
+// The binary: `kicklab view FILE --http 0` prints the URL on the first line of stdout and serves the API
+// behind it, exits cleanly on SIGTERM; a damaged replay is named on stderr, given to the page as 422, and
+// the exit code is 1. `kicklab server --http 0` streams the running game to pages beside a TCP monitor.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -7,6 +8,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <boost/asio/read.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -24,10 +26,10 @@ namespace {
 namespace fs = std::filesystem;
 using kicklab::testing::http_get;
 
-// A running `kicklab view`, its stdout and stderr as pipes.
-class ViewProcess {
+// A running `kicklab` subcommand, its stdout and stderr as pipes.
+class KicklabProcess {
  public:
-  explicit ViewProcess(const std::vector<std::string>& args) {
+  explicit KicklabProcess(const std::vector<std::string>& args) {
     int out[2];
     int err[2];
     EXPECT_EQ(::pipe(out), 0);
@@ -51,7 +53,7 @@ class ViewProcess {
     out_ = ::fdopen(out[0], "r");
     err_fd_ = err[0];
   }
-  ~ViewProcess() {
+  ~KicklabProcess() {
     if (pid_ > 0 && !waited_) {
       ::kill(pid_, SIGKILL);
       ::waitpid(pid_, nullptr, 0);
@@ -59,7 +61,7 @@ class ViewProcess {
     if (out_) std::fclose(out_);
     ::close(err_fd_);
   }
-  std::string first_line() {
+  std::string next_line() {
     char line[512] = {};
     if (!std::fgets(line, sizeof line, out_)) return "";
     std::string s(line);
@@ -89,9 +91,9 @@ class ViewProcess {
   int err_fd_ = -1;
 };
 
-std::uint16_t port_of(const std::string& url) {
+std::uint16_t port_of(const std::string& url, const std::string& prefix = "") {
   std::smatch m;
-  const std::regex re(R"(^http://127\.0\.0\.1:(\d+)/$)");
+  const std::regex re("^" + prefix + R"(http://127\.0\.0\.1:(\d+)/$)");
   if (!std::regex_match(url, m, re)) return 0;
   return static_cast<std::uint16_t>(std::stoi(m[1].str()));
 }
@@ -116,8 +118,8 @@ TEST(ViewCommand, PrintsTheUrlFirstAndServesTheReplay) {
   fs::create_directories(empty_dir);
   std::ofstream(empty_dir / "index.html") << "<title>page</title>";
 
-  ViewProcess view({"view", file.string(), "--http", "0", "--viewer-dir", empty_dir.string()});
-  const auto url = view.first_line();
+  KicklabProcess view({"view", file.string(), "--http", "0", "--viewer-dir", empty_dir.string()});
+  const auto url = view.next_line();
   const auto port = port_of(url);
   ASSERT_NE(port, 0) << "first line: '" << url << "'";
 
@@ -136,8 +138,8 @@ TEST(ViewCommand, PrintsTheUrlFirstAndServesTheReplay) {
 TEST(ViewCommand, DamagedReplayIsReportedOnStderrAndThePage) {
   const auto file = kicklab::testing::unique_temp_path("view_command_cut.log");
   std::ofstream(file, std::ios::binary) << "((time 0))(RSG 0 1)((nd TRF))\n((time 0.04))(RDS 0";  // no '\n'
-  ViewProcess view({"view", file.string(), "--http", "0"});
-  const auto port = port_of(view.first_line());
+  KicklabProcess view({"view", file.string(), "--http", "0"});
+  const auto port = port_of(view.next_line());
   ASSERT_NE(port, 0);
   const auto r = http_get(port, "/api/replay");
   EXPECT_EQ(r.status, 422);
@@ -146,6 +148,53 @@ TEST(ViewCommand, DamagedReplayIsReportedOnStderrAndThePage) {
   EXPECT_EQ(view.terminate(), 1);
   EXPECT_NE(view.stderr_text().find(error), std::string::npos);
   fs::remove(file);
+}
+
+// Port of "<what> on 127.0.0.1:PORT" in the server's first line.
+std::uint16_t port_after(const std::string& line, const std::string& what) {
+  std::smatch m;
+  if (!std::regex_search(line, m, std::regex(what + R"( on 127\.0\.0\.1:(\d+))"))) return 0;
+  return static_cast<std::uint16_t>(std::stoi(m[1].str()));
+}
+
+TEST(ServerCommand, StreamsTheGameToPagesBesideATcpMonitor) {
+  KicklabProcess server(
+      {"server", "--port", "0", "--monitor-port", "0", "--http", "0", "--inprocess", "stand:2"});
+  const auto ports = server.next_line();
+  const auto monitor_port = port_after(ports, "monitors");
+  ASSERT_NE(monitor_port, 0) << ports;
+  const auto url = server.next_line();
+  const auto http_port = port_of(url, "kicklab server: viewer at ");
+  ASSERT_NE(http_port, 0) << url;
+  EXPECT_EQ(nlohmann::json::parse(http_get(http_port, "/api/info").body)["mode"], "live");
+
+  namespace net = boost::asio;
+  net::io_context io;
+  {
+    // A TCP monitor (RoboViz) gets the stream too while the page is connected.
+    kicklab::testing::LiveSocket page(http_port);
+    net::ip::tcp::socket monitor(io);
+    monitor.connect({net::ip::make_address("127.0.0.1"), monitor_port});
+    kicklab::testing::set_receive_timeout(monitor, 10);
+    std::uint8_t length[4];
+    net::read(monitor, net::buffer(length));
+    std::string frame((std::size_t{length[0]} << 24) | (length[1] << 16) | (length[2] << 8) | length[3],
+                      '\0');
+    net::read(monitor, net::buffer(frame));
+    EXPECT_NE(frame.find("(RSG 0 1)"), std::string::npos) << frame.substr(0, 200);
+
+    const auto first = page.read();
+    EXPECT_NE(first.find("(RSG 0 1)"), std::string::npos) << first.substr(0, 200);
+    monitor.close();
+    // Updates go on after the TCP monitor left (0.04 s a frame: 25 frames is a second).
+    int updates = 0;
+    for (int k = 0; k < 25; ++k) updates += page.read().find("(RDS 0 1)") != std::string::npos;
+    EXPECT_GT(updates, 10);
+  }
+  // A page that comes later starts with a full state.
+  kicklab::testing::LiveSocket late(http_port);
+  EXPECT_NE(late.read().find("(RSG 0 1)"), std::string::npos);
+  EXPECT_EQ(server.terminate(), 0);
 }
 
 }  // namespace
