@@ -13,6 +13,7 @@ packages=(
   nlohmann-json3-dev    # JSON (bench output, histories)
   libtomlplusplus-dev   # TOML (data files: robots, simulator settings, parameters)
   zlib1g-dev            # gzip replays (the monitor log, as RoboViz reads it)
+  libboost-dev          # Boost.Beast (header-only): the browser viewer's HTTP and WebSocket server
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev  # libFuzzer targets
 )
@@ -23,12 +24,28 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}"
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  echo "install-deps: done"
+fi
 
-echo "install-deps: installing ${missing[*]}"
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-echo "install-deps: done"
+# The browser viewer's npm packages, exactly as locked (the build then runs offline from node_modules).
+# Installed when node_modules is missing or older than the lock file: npm writes its record of what it
+# installed, node_modules/.package-lock.json, last.
+viewer="$(cd "$(dirname "$0")/.." && pwd)/viewer"
+if [ -f "$viewer/package-lock.json" ]; then
+  installed="$viewer/node_modules/.package-lock.json"
+  if [ ! -f "$installed" ] || [ "$viewer/package-lock.json" -nt "$installed" ]; then
+    if command -v npm >/dev/null 2>&1; then
+      echo "install-deps: npm ci in viewer/"
+      (cd "$viewer" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+    else
+      echo "install-deps: npm not found; the browser viewer's page will not be built (install Node.js 18+ and npm)"
+    fi
+  fi
+fi
