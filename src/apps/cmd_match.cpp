@@ -38,6 +38,7 @@ struct MatchArgs {
   std::optional<double> half_time;
   std::string rules_file;
   std::string replay;
+  double replay_step = 0.04;
   bool no_replay = false;
   bool json = false;
   int games = 1;
@@ -83,6 +84,7 @@ match::MatchConfig to_config(const MatchArgs& a) {
     }
   }
   if (a.half_time) c.rules.half_time = *a.half_time;
+  c.replay_step = a.replay_step;
   c.connect_timeout_s = a.connect_timeout;
   c.progress = !a.json;
   return c;
@@ -144,6 +146,7 @@ std::vector<std::string> game_flags(const MatchArgs& a) {
   add("--left-name", a.left_name);
   add("--right-name", a.right_name);
   add("--rules", a.rules_file);
+  add("--replay-step", fmt::format("{}", a.replay_step));
   if (a.half_time) add("--half-time", fmt::format("{}", *a.half_time));
   if (a.tcp) f.push_back("--tcp");
   if (a.no_noise) f.push_back("--no-noise");
@@ -218,6 +221,10 @@ void register_match_command(CLI::App& app) {
                       "replay file (--games: folder); default runs/match-<left>-vs-<right>-s<seed>/"
                       "replay.log.gz");
   cmd->add_flag("--no-replay", a->no_replay, "write no replay")->excludes(replay);
+  cmd->add_option("--replay-step", a->replay_step,
+                  "s between replay frames (0.04 = every monitor step; 0.2 makes ~5x smaller replays)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.02, 10.0));
   cmd->add_flag("--json", a->json, "print one JSON object instead of text");
   cmd->add_option("--games", a->games, "play this many games (seeds seed, seed+1, ...)")
       ->capture_default_str()

@@ -74,6 +74,7 @@ class Field {
     o.physics = config.physics;
     o.data_dir = config.data_dir;
     o.rules = config.rules;
+    o.monitor_interval = std::max(1, static_cast<int>(std::lround(config.replay_step / 0.02)));
     if (tcp) {
       server::ServerOptions s;
       s.sync = true;

@@ -40,6 +40,9 @@ struct MatchConfig {
   bool noise = true;
   referee::RefereeRules rules;                 // half_time, single_half, ... (data/referee)
   std::optional<std::filesystem::path> replay;  // write the replay here (gzip monitor log)
+  // Seconds between replay frames: 0.04 = every monitor step, as a live monitor sees it. A longer step makes
+  // smaller replays (each frame still carries every change since the last one).
+  double replay_step = 0.04;
   std::filesystem::path data_dir;              // KICKLAB_DATA_DIR when empty
   bool progress = false;                       // a progress line on stderr (terminal only)
   double connect_timeout_s = 30.0;             // external/TCP players must all be on the field by then
