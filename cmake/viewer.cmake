@@ -28,9 +28,13 @@ else()
   elseif(NOT KICKLAB_NPM)
     set(why "npm is not installed")
   endif()
-  message(STATUS "viewer: the browser viewer's page is not built (${why}): run scripts/install-deps.sh, then cmake again")
+  set(fix "run scripts/install-deps.sh, then cmake again")
+  if(NOT KICKLAB_BUILD_VIEWER)
+    set(fix "cmake -DKICKLAB_BUILD_VIEWER=ON")
+  endif()
+  message(STATUS "viewer: the browser viewer's page is not built (${why}): ${fix}")
   add_custom_target(viewer
-    COMMAND ${CMAKE_COMMAND} -E echo "viewer: cannot build the page: ${why}; run scripts/install-deps.sh, then cmake again"
+    COMMAND ${CMAKE_COMMAND} -E echo "viewer: cannot build the page: ${why}; ${fix}"
     COMMAND ${CMAKE_COMMAND} -E false
     VERBATIM)
 endif()

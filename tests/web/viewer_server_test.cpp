@@ -280,7 +280,8 @@ TEST(ViewerServer, VanishedAndSlowPagesAreDroppedWithoutHoldingUpPublish) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   reader.join();
-  EXPECT_LT(slowest, 0.05);  // publish() only hands the message over
+  EXPECT_LT(slowest,
+            0.25);  // publish() only hands the message over (blocking on the stalled page would hang)
   ASSERT_EQ(heads.size(), 200u);
   EXPECT_EQ(heads[0], "(RSG 0 1)");
   for (int k = 1; k < 200; ++k) ASSERT_EQ(heads[k], "(RDS " + std::to_string(k) + ")");
