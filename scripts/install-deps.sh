@@ -16,6 +16,7 @@ packages=(
   libboost-dev          # Boost.Beast (header-only): the browser viewer's HTTP and WebSocket server
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev  # libFuzzer targets
+  chromium fonts-liberation  # the viewer's end-to-end test (headless, driven by playwright-core from npm)
 )
 
 missing=()

@@ -7,3 +7,11 @@ if(NODE)
 else()
   message(STATUS "node not found: the viewer's JavaScript tests are skipped")
 endif()
+
+# The viewer end to end in Debian's headless Chromium (playwright-core): replay, live and a damaged replay.
+# Skipped (exit 77) when Chromium, playwright-core or the built page is missing.
+if(NODE AND TARGET kicklab)
+  add_test(NAME viewer_end_to_end
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.sh $<TARGET_FILE:kicklab> ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+  set_tests_properties(viewer_end_to_end PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

@@ -9,6 +9,10 @@
 // - replay: seeking changes the clock shown, step moves one frame, play advances, next goal jumps ahead;
 // - live: the frame count grows;
 // - --expect-error: the page shows #error (a malformed replay) and ready says ok: false.
+// - --expect JSON: what the server says, checked at the end (a replay: after seeking to its last frame):
+//   {"score": "1 : 0", "play_mode": "Goal_Left", "team_left": "...", "team_right": "...",
+//    "points": [{"x": -3, "y": 0, "z": 0.36, "side": "left"}]} (each key optional; a point must show its
+//   team's colour where it is projected).
 // Prints one JSON line of results; exit code 1 on any failed check.
 import { createRequire } from 'node:module';
 import { dirname, join, resolve } from 'node:path';
@@ -23,6 +27,7 @@ const url = args[0];
 const opt = (name, dflt) => (args.includes(name) ? args[args.indexOf(name) + 1] : dflt);
 const screenshot = opt('--screenshot', null);
 const expectError = args.includes('--expect-error');
+const expected = JSON.parse(opt('--expect', '{}'));
 const executablePath = opt('--chromium', process.env.CHROMIUM || '/usr/bin/chromium');
 
 const failures = [];
@@ -119,6 +124,25 @@ try {
       const n1 = await page.evaluate(() => window.kicklab.frameCount());
       results.liveMessagesPerSecond = n1 - n0;
       check(n1 > n0, 'the live stream did not advance');
+    }
+  }
+  if (!expectError && Object.keys(expected).length > 0) {
+    const end = await page.evaluate(() => (window.kicklab.state().mode === 'replay' ? window.kicklab.seek(1e9) : window.kicklab.render()));
+    const t = await texts();
+    results.expected = { expected, texts: t, frame: end.frame };
+    if (expected.score !== undefined) check(t.score === expected.score, `#score "${t.score}", server says "${expected.score}"`);
+    if (expected.play_mode !== undefined) check(t['play-mode'] === expected.play_mode, `#play-mode "${t['play-mode']}", server says "${expected.play_mode}"`);
+    if (expected.team_left !== undefined) check(t['team-left'] === expected.team_left, `#team-left "${t['team-left']}", server says "${expected.team_left}"`);
+    if (expected.team_right !== undefined) check(t['team-right'] === expected.team_right, `#team-right "${t['team-right']}", server says "${expected.team_right}"`);
+    for (const pt of expected.points || []) {
+      const px = await page.evaluate(([x, y, z]) => {
+        window.kicklab.render();
+        const p = window.kicklab.worldToScreen(x, y, z);
+        return { p, rgba: window.kicklab.pixel(p.x, p.y) };
+      }, [pt.x, pt.y, pt.z]);
+      const [red, , blue] = px.rgba;
+      const ok = px.p.inView && (pt.side === 'left' ? blue > red + 20 : red > blue + 20);
+      check(ok, `server point ${JSON.stringify(pt)} drawn as ${JSON.stringify(px)}`);
     }
   }
   if (screenshot) await page.screenshot({ path: screenshot });
