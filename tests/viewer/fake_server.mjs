@@ -1,8 +1,12 @@
 // A stand-in for kicklab's HTTP server (src/web), to look at the viewer without it:
-//   node tests/viewer/fake_server.mjs PORT DIST REPLAY.txt [--live] [--malformed]
+//   node tests/viewer/fake_server.mjs PORT DIST REPLAY.txt [--live [--draw]] [--malformed]
+//   node tests/viewer/fake_server.mjs PORT DIST HISTORY.jsonl --run
 // serves the built page from DIST, GET /api/info, GET /api/replay (REPLAY's text; with --malformed a 422
 // as the real server sends for a bad file) and, with --live, streams REPLAY's lines at 25 Hz over the
-// WebSocket /ws/live (the first line must be a full state).
+// WebSocket /ws/live (the first line must be a full state); --draw adds RoboViz drawings every 10 frames
+// (drawingFrames() below: set "fake.marks" with a red sphere at (-3, 2, 0.3), and one malformed frame).
+// --run: an optimization run; GET /api/history?from=BYTES answers the file's bytes after BYTES, read at
+// each request, so a test may append to the file while the page polls.
 import { createHash } from 'node:crypto';
 import { readFileSync } from 'node:fs';
 import { createServer } from 'node:http';
@@ -11,13 +15,32 @@ import { basename, extname, join, normalize } from 'node:path';
 const [port, dist, replay] = process.argv.slice(2);
 const live = process.argv.includes('--live');
 const malformed = process.argv.includes('--malformed');
-const text = readFileSync(replay, 'utf8');
+const draw = process.argv.includes('--draw');
+const run = process.argv.includes('--run');
+const text = run ? '' : readFileSync(replay, 'utf8');
+
+// The drawings --draw sends, in the contract's JSON (viewer/README.md).
+function drawingFrames(k) {
+  const f = (o) => `draw ${JSON.stringify(o)}`;
+  return [
+    f({ op: 'sphere', set: 'fake.marks', p: [-3, 2, 0.3], radius: 0.25, color: [1, 0, 0, 1] }),
+    f({ op: 'circle', set: 'fake.marks', x: 0, y: 0, radius: 1 + (k % 5) * 0.2, thickness: 2, color: [1, 1, 0, 1] }),
+    f({ op: 'line', set: 'fake.path', a: [-3, 2, 0.05], b: [0, 0, 0.05], thickness: 2, color: [0, 1, 1, 1] }),
+    f({ op: 'annotation', set: 'fake.path', p: [0, 0, 0.5], text: `frame ${k}`, color: [1, 1, 1, 1] }),
+    'draw {"op": "sphere", "set": "fake.bad"',
+    f({ op: 'swap', set: 'fake.' }),
+  ];
+}
 const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css' };
 
 const server = createServer((req, res) => {
   const path = new URL(req.url, 'http://x').pathname;
   const json = (code, v) => res.writeHead(code, { 'content-type': 'application/json' }).end(JSON.stringify(v));
-  if (path === '/api/info') return json(200, { mode: live ? 'live' : 'replay', name: basename(replay) });
+  if (path === '/api/info') return json(200, { mode: run ? 'run' : live ? 'live' : 'replay', name: basename(replay) });
+  if (path === '/api/history' && run) {
+    const from = Number(new URL(req.url, 'http://x').searchParams.get('from') || 0);
+    return res.writeHead(200, { 'content-type': 'application/octet-stream' }).end(readFileSync(replay).subarray(from));
+  }
   if (path === '/api/replay') {
     if (malformed) return json(422, { error: `${basename(replay)}:3: truncated message` });
     return res.writeHead(200, { 'content-type': 'text/plain' }).end(text);
@@ -51,7 +74,9 @@ server.on('upgrade', (req, socket) => {
   const lines = text.split('\n').filter((l) => l.length);
   let i = 0;
   const timer = setInterval(() => {
-    if (i < lines.length) socket.write(frame(lines[i++]));
+    if (i >= lines.length) return;
+    socket.write(frame(lines[i++]));
+    if (draw && i % 10 === 1) for (const d of drawingFrames(i)) socket.write(frame(d));
   }, 40);
   socket.on('close', () => clearInterval(timer));
   socket.on('error', () => clearInterval(timer));

@@ -1,12 +1,13 @@
 // Talking to kicklab's HTTP server (src/web): GET api/info, GET api/replay (422 + {"error"} for a
-// malformed file), and the live WebSocket ws/live (one monitor message per text frame). URLs are relative
+// malformed file), GET api/history?from=BYTES (an optimization run), and the live WebSocket ws/live (one
+// monitor message per text frame, or a debug drawing "draw {json}"). URLs are relative
 // to the page, so the viewer works wherever the server mounts it.
 
 export async function fetchInfo() {
   const r = await fetch(new URL('api/info', location.href));
   if (!r.ok) throw new Error(`GET /api/info: HTTP ${r.status}`);
   const info = await r.json();
-  if (info.mode !== 'live' && info.mode !== 'replay') throw new Error(`GET /api/info: unknown mode ${JSON.stringify(info.mode)}`);
+  if (!['live', 'replay', 'run'].includes(info.mode)) throw new Error(`GET /api/info: unknown mode ${JSON.stringify(info.mode)}`);
   return info;
 }
 
@@ -24,6 +25,13 @@ export async function fetchReplay() {
     throw new Error(message);
   }
   return r.text();
+}
+
+// The bytes history.jsonl gained after its first `from` bytes (possibly none), as a Uint8Array.
+export async function fetchHistory(from) {
+  const r = await fetch(new URL(`api/history?from=${from}`, location.href));
+  if (!r.ok) throw new Error(`GET /api/history: HTTP ${r.status}`);
+  return new Uint8Array(await r.arrayBuffer());
 }
 
 // Opens the live stream and keeps it open: reconnects every `retryMs` after a close. onMessage(text) per

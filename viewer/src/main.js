@@ -1,15 +1,19 @@
-// The viewer page: wires the data source (replay or live stream), the decoder, the three.js scene, the
-// HUD, the camera modes and the replay controls, and exposes window.kicklab for end-to-end tests.
+// The viewer page: wires the data source (replay, live stream with debug drawings, or an optimization
+// run), the decoder, the three.js scene, the HUD, the camera modes and the replay controls, and exposes
+// window.kicklab for end-to-end tests.
 import * as THREE from 'three';
 
 import { CameraModes } from './camera_modes.js';
 import { fetchInfo, fetchReplay, openLive } from './data_source.js';
+import { DrawSets } from './draw_sets.js';
+import { DrawView } from './draw_view.js';
 import { buildField } from './field_view.js';
 import { Hud } from './hud.js';
 import { MonitorDecoder } from './monitor_decoder.js';
 import { ReplayControls } from './replay_controls.js';
 import { ReplayTimeline } from './replay_timeline.js';
 import { RobotView } from './robot_view.js';
+import { RunView } from './run_view.js';
 import { gameState } from './scene_model.js';
 
 const byId = (id) => document.getElementById(id);
@@ -29,9 +33,14 @@ const camera = new THREE.PerspectiveCamera(45, 1, 0.05, 500);
 camera.up.set(0, 0, 1);
 const robots = new RobotView(scene);
 const cameras = new CameraModes(camera, canvas, 30);
+const drawSets = new DrawSets();
+const drawView = new DrawView(scene, drawSets, byId('draw-sets'));
 
 const view = {
-  mode: null, // 'replay' | 'live'
+  mode: null, // 'replay' | 'live' | 'run'
+  run: null, // the RunView of an optimization run
+  drawFrames: 0, // live: debug drawing frames received
+  drawErrors: [], // live: the last few malformed drawing frames, with what is wrong
   name: '',
   decoder: null, // the decoder whose state is shown
   timeline: null,
@@ -82,6 +91,8 @@ function ensurePlayerList(s) {
 }
 
 function draw() {
+  if (view.mode === 'run') return; // no field: the run view draws itself when its history grows
+  drawView.update();
   const d = view.decoder;
   if (d && d.hasFullState()) {
     const s = gameState(d);
@@ -134,6 +145,12 @@ function summary() {
     connected: view.connected,
     clock: byId('clock').textContent,
     error: byId('error').hidden ? null : byId('error').textContent,
+    drawings: {
+      frames: view.drawFrames,
+      errors: [...view.drawErrors],
+      sets: drawSets.names().map((n) => ({ name: n, enabled: drawSets.isEnabled(n), shown: drawSets.shown(n).length })),
+    },
+    ...(view.run && { run: view.run.summary() }),
     ...(s && {
       time: s.time,
       half: s.half,
@@ -204,7 +221,26 @@ window.kicklab = {
     draw();
     return summary();
   },
+  // Switches a debug drawing set on or off, as its checkbox in #draw-sets does.
+  setDrawSet(name, enabled) {
+    drawSets.setEnabled(name, enabled);
+    draw();
+    return summary();
+  },
 };
+
+// A drawing frame from the live socket; a malformed one is counted and shown in the status line, and the
+// stream goes on (an agent's bad drawing must not stop the game from being watched).
+function applyDrawFrame(text) {
+  view.drawFrames += 1;
+  try {
+    drawSets.applyFrame(text);
+  } catch (e) {
+    view.drawErrors.push(e.message);
+    if (view.drawErrors.length > 10) view.drawErrors.shift();
+    hud.status(`live ${view.name}: connected; drawing ignored: ${e.message}`);
+  }
+}
 
 function showError(message) {
   hud.error(message);
@@ -223,7 +259,14 @@ async function start() {
   view.mode = info.mode;
   view.name = info.name || '';
   document.title = `kicklab viewer: ${view.name}`;
-  if (info.mode === 'replay') {
+  if (info.mode === 'run') {
+    for (const id of ['view', 'hud', 'camera-bar']) byId(id).hidden = true;
+    view.run = new RunView(info);
+    await view.run.poll();
+    if (view.run.pollError) showError(`Run ${view.name}: ${view.run.pollError}`);
+    resolveReady(view.run.pollError ? { ok: false, error: view.run.pollError } : { ok: true });
+    setTimeout(() => view.run.start(), 1000);
+  } else if (info.mode === 'replay') {
     hud.status(`replay ${view.name}: loading`);
     try {
       const text = await fetchReplay();
@@ -248,6 +291,10 @@ async function start() {
     hud.status(`live ${view.name}: connecting`);
     openLive(
       (text) => {
+        if (text.startsWith('draw ')) {
+          applyDrawFrame(text);
+          return;
+        }
         try {
           view.decoder.apply(text);
           view.liveMessages += 1;
@@ -264,7 +311,9 @@ async function start() {
         view.connected = connected;
         hud.status(`live ${view.name}: ${connected ? 'connected' : 'disconnected, retrying'}`);
         // A new connection starts with a full state again: drop the old one's scene.
+        // The drawings of the old connection are stale too.
         if (connected) view.decoder = new MonitorDecoder();
+        if (connected) drawSets.clear();
         if (connected) first = true;
       },
     );
