@@ -6,7 +6,9 @@
 #      seeking changes the clock; a screenshot is saved;
 #   2. a live server (`kicklab server --http`) with standing players: the page follows the stream, and the
 #      spot where the server beamed the left player shows the left team's colour;
-#   3. a truncated replay: an error on the page and on the command line.
+#   3. a truncated replay: an error on the page and on the command line;
+#   4. viewer/tools/snapshot.mjs (what `kicklab snapshot` runs): a PNG of the asked size from the replay at
+#      6 s, and exit 1 naming the file for the truncated replay.
 # Usage: e2e_test.sh KICKLAB_BINARY OUTPUT_FOLDER. Exit 77 (ctest: skipped) when Chromium or playwright-core
 # is missing.
 set -euo pipefail
@@ -51,6 +53,7 @@ start_and_read_url "$out/view.log" "$kicklab" view "$replay" --http 0
 first=$(head -n1 "$out/view.log")
 case "$first" in http://127.0.0.1:*/) ;; *) echo "kicklab view's first line is '$first', not its URL"; exit 1 ;; esac
 node "$here/page_check.mjs" "$URL" --chromium "$chromium" --screenshot "$out/viewer-replay.png" --expect "$expect"
+replay_url=$URL
 
 # 2. Live: one standing left player beamed at (-3, 0) (scripted agents: rcssserver3d.md 2.2), one right.
 start_and_read_url "$out/live.log" "$kicklab" server --no-listen --inprocess stand:1 --http 0 --no-noise
@@ -63,4 +66,19 @@ head -c 2000 "$replay" > "$bad"
 start_and_read_url "$out/bad.log" "$kicklab" view "$bad" --http 0
 node "$here/page_check.mjs" "$URL" --chromium "$chromium" --expect-error
 grep -q "truncated.log.gz" "$out/bad.log.err" || { echo "kicklab view printed no error naming the file: $(cat "$out/bad.log.err")"; exit 1; }
+
+# 4. Snapshots.
+rm -f "$out/snapshot.png"
+CHROMIUM=$chromium node "$repo/viewer/tools/snapshot.mjs" "$replay_url" 6 "$out/snapshot.png" 640 360
+python3 - "$out/snapshot.png" <<'PY'
+import struct, sys
+b = open(sys.argv[1], "rb").read(24)
+assert b[:8] == b"\x89PNG\r\n\x1a\n", "snapshot.png is not a PNG"
+w, h = struct.unpack(">II", b[16:24])
+assert (w, h) == (640, 360), f"snapshot.png is {w}x{h}, asked for 640x360"
+PY
+if CHROMIUM=$chromium node "$repo/viewer/tools/snapshot.mjs" "$URL" 1 "$out/bad.png" 640 360 2> "$out/snapshot-bad.err"; then
+  echo "snapshot of a truncated replay exited 0"; exit 1
+fi
+grep -q "truncated.log.gz" "$out/snapshot-bad.err" || { echo "snapshot's error names no file: $(cat "$out/snapshot-bad.err")"; exit 1; }
 echo "viewer end to end: passed (screenshots in $out)"
