@@ -3,7 +3,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { HistoryReader, normalizeRecord } from '../../viewer/src/run_history.js';
+import { HistoryFollower, HistoryReader, normalizeRecord } from '../../viewer/src/run_history.js';
 
 test('a line split across two polls is read once, whole', () => {
   const h = new HistoryReader();
@@ -56,4 +56,46 @@ test('best so far follows the maximum, or the minimum when asked', () => {
   h.feed([3, 1, 4, 1, 5, 0].map((f, i) => JSON.stringify({ eval: i, fitness: f })).join('\n') + '\n');
   assert.deepEqual(h.bestSoFar(), [3, 3, 4, 4, 5, 5]);
   assert.deepEqual(h.bestSoFar(true), [3, 1, 1, 1, 1, 0]);
+});
+
+// A stand-in for GET api/history?from=BYTES over a file held in memory (replaceable, like the real one).
+function fakeHistory(initial) {
+  const h = { file: Buffer.from(initial), calls: [] };
+  h.fetch = async (from) => {
+    h.calls.push(from);
+    if (from > h.file.length) throw Object.assign(new Error('past the end'), { status: 416 });
+    return new Uint8Array(h.file.subarray(from));
+  };
+  return h;
+}
+
+test('following the file: offsets advance by bytes, a UTF-8 character split between polls survives', async () => {
+  const first = '{"eval": 1, "fitness": 1, "outcome": "gut für"}\n';
+  const h = fakeHistory(first.slice(0, first.indexOf('ü')));
+  h.file = Buffer.concat([h.file, Buffer.from('ü').subarray(0, 1)]); // half of the two-byte ü
+  const f = new HistoryFollower(h.fetch);
+  assert.equal((await f.poll()).length, 0);
+  h.file = Buffer.from(first + '{"eval": 2, "fitness": 2}\n');
+  assert.equal((await f.poll()).length, 2);
+  assert.deepEqual(f.reader.outcomes, ['gut für']);
+  assert.equal(f.offset, Buffer.byteLength(first) + 26);
+  assert.deepEqual(h.calls, [0, Buffer.byteLength(first.slice(0, first.indexOf('ü'))) + 1]);
+  assert.equal((await f.poll()).length, 0);
+});
+
+test('a replaced (shorter) file is read again from its start', async () => {
+  const h = fakeHistory('{"eval": 1, "fitness": 5}\n{"eval": 2, "fitness": 6}\n');
+  const f = new HistoryFollower(h.fetch);
+  await f.poll();
+  assert.equal(f.reader.records.length, 2);
+  h.file = Buffer.from('{"eval": 1, "fitness": 0.5}\n');
+  const added = await f.poll();
+  assert.equal(f.restarts, 1);
+  assert.deepEqual(added.map((r) => r.fitness), [0.5]);
+  assert.deepEqual(f.reader.records.map((r) => r.fitness), [0.5]);
+  // Other failures are the caller's to show.
+  const broken = new HistoryFollower(async () => {
+    throw Object.assign(new Error('HTTP 500'), { status: 500 });
+  });
+  await assert.rejects(broken.poll(), /HTTP 500/);
 });

@@ -27,10 +27,22 @@ export async function fetchReplay() {
   return r.text();
 }
 
-// The bytes history.jsonl gained after its first `from` bytes (possibly none), as a Uint8Array.
+// The bytes history.jsonl gained after its first `from` bytes (possibly none), as a Uint8Array; throws an
+// Error with the HTTP `status` and the server's message otherwise.
 export async function fetchHistory(from) {
   const r = await fetch(new URL(`api/history?from=${from}`, location.href));
-  if (!r.ok) throw new Error(`GET /api/history: HTTP ${r.status}`);
+  if (!r.ok) {
+    let message = `GET /api/history: HTTP ${r.status}`;
+    try {
+      const body = await r.json();
+      if (body && body.error) message = `${message}: ${body.error}`;
+    } catch {
+      // not JSON: keep the status line
+    }
+    const e = new Error(message);
+    e.status = r.status; // 416: the file was replaced, read again from 0
+    throw e;
+  }
   return new Uint8Array(await r.arrayBuffer());
 }
 

@@ -95,3 +95,36 @@ export class HistoryReader {
     });
   }
 }
+
+// Follows history.jsonl through a byte-offset API: fetchBytes(from) resolves to the bytes past `from`
+// (a Uint8Array), or throws an Error whose `status` is 416 when `from` is past the file's end (the file
+// was replaced: the reading starts again from 0 with a new reader). A UTF-8 character split between two
+// answers waits for its end.
+export class HistoryFollower {
+  constructor(fetchBytes) {
+    this.fetchBytes = fetchBytes;
+    this.restart();
+    this.restarts = 0;
+  }
+
+  restart() {
+    this.reader = new HistoryReader();
+    this.offset = 0;
+    this.decoder = new TextDecoder();
+  }
+
+  // One poll; resolves to the records it added (all of them after a restart). Other errors propagate.
+  async poll() {
+    let bytes;
+    try {
+      bytes = await this.fetchBytes(this.offset);
+    } catch (e) {
+      if (e.status !== 416 || this.offset === 0) throw e;
+      this.restart();
+      this.restarts += 1;
+      bytes = await this.fetchBytes(0);
+    }
+    this.offset += bytes.byteLength;
+    return this.reader.feed(this.decoder.decode(bytes, { stream: true }));
+  }
+}

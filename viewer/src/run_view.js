@@ -3,7 +3,7 @@
 // on 2D canvases (#run-fitness, #run-scatter). It polls api/history every second and redraws while the
 // run goes on.
 import { fetchHistory } from './data_source.js';
-import { HistoryReader } from './run_history.js';
+import { HistoryFollower } from './run_history.js';
 
 const byId = (id) => document.getElementById(id);
 const PAD = { left: 58, right: 14, top: 26, bottom: 34 };
@@ -75,9 +75,7 @@ export class RunView {
   constructor(info) {
     this.info = info;
     this.minimize = info.minimize === true;
-    this.reader = new HistoryReader();
-    this.offset = 0; // bytes of history.jsonl read so far
-    this.decoder = new TextDecoder(); // stream mode: a UTF-8 character split across polls waits
+    this.follower = new HistoryFollower(fetchHistory);
     this.polls = 0;
     this.pollError = null;
     this.el = {
@@ -100,9 +98,7 @@ export class RunView {
   // not thrown: the next poll tries again).
   async poll() {
     try {
-      const bytes = await fetchHistory(this.offset);
-      this.offset += bytes.byteLength;
-      this.reader.feed(this.decoder.decode(bytes, { stream: true }));
+      await this.follower.poll();
       this.pollError = null;
     } catch (e) {
       this.pollError = e.message;
@@ -118,6 +114,10 @@ export class RunView {
       setTimeout(tick, periodMs);
     };
     return tick();
+  }
+
+  get reader() {
+    return this.follower.reader; // a new one when the file was replaced
   }
 
   updateSelects() {
@@ -201,7 +201,8 @@ export class RunView {
       params: [...this.reader.paramNames],
       outcomes: [...this.reader.outcomes],
       errors: [...this.reader.errors],
-      offset: this.offset,
+      offset: this.follower.offset,
+      restarts: this.follower.restarts,
       polls: this.polls,
       pollError: this.pollError,
     };
