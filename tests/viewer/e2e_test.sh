@@ -8,7 +8,12 @@
 #      spot where the server beamed the left player shows the left team's colour;
 #   3. a truncated replay: an error on the page and on the command line;
 #   4. viewer/tools/snapshot.mjs (what `kicklab snapshot` runs): a PNG of the asked size from the replay at
-#      6 s, and exit 1 naming the file for the truncated replay.
+#      6 s, and exit 1 naming the file for the truncated replay;
+#   5. debug drawings: tests/viewer/draw_sender.mjs sends RoboViz datagrams to `kicklab server --draw-port`;
+#      tests/viewer/draw_run_check.mjs sees the set in #draw-sets, its red sphere drawn, toggled off and on;
+#   6. an optimization run: `kicklab view RUN_FOLDER`; the page shows history.jsonl's evaluations, best,
+#      parameters and skipped line, and lines appended while it is open.
+#   Steps 5 and 6 are skipped (with a note) by a kicklab without --draw-port / run folders.
 # Usage: e2e_test.sh KICKLAB_BINARY OUTPUT_FOLDER. Exit 77 (ctest: skipped) when Chromium or playwright-core
 # is missing.
 set -euo pipefail
@@ -81,4 +86,44 @@ if CHROMIUM=$chromium node "$repo/viewer/tools/snapshot.mjs" "$URL" 1 "$out/bad.
   echo "snapshot of a truncated replay exited 0"; exit 1
 fi
 grep -q "truncated.log.gz" "$out/snapshot-bad.err" || { echo "snapshot's error names no file: $(cat "$out/snapshot-bad.err")"; exit 1; }
+
+# 5. Debug drawings, relayed from UDP to the page.
+if "$kicklab" server --help 2>&1 | grep -q -- '--draw-port'; then
+  start_and_read_url "$out/draw.log" "$kicklab" server --no-listen --inprocess stand:1 --http 0 --no-noise --draw-port 0
+  draw_port=""
+  for _ in $(seq 1 100); do
+    draw_port=$(cat "$out/draw.log" "$out/draw.log.err" | grep -o -m1 'udp [0-9.]*:[0-9]*' | sed 's/.*://' || true)
+    [ -n "$draw_port" ] && break
+    sleep 0.05
+  done
+  [ -n "$draw_port" ] || { echo "kicklab server printed no drawing port: $(cat "$out/draw.log" "$out/draw.log.err")"; exit 1; }
+  node "$here/draw_sender.mjs" 127.0.0.1 "$draw_port" 30 > "$out/draw_sender.log" &
+  pids+=($!)
+  node "$here/draw_run_check.mjs" "$URL" --chromium "$chromium" --screenshot "$out/viewer-drawings.png" \
+    --drawings '{"set": "e2e.marks", "point": [-3, 2, 0.3]}'
+else
+  echo "step 5 skipped: this kicklab has no --draw-port"
+fi
+
+# 6. An optimization run's folder, growing while the page is open.
+if "$kicklab" view --help 2>&1 | grep -q 'run folder'; then
+  run="$out/run"
+  rm -rf "$run" && mkdir -p "$run"
+  python3 - "$run" <<'PY'
+import json, random, sys
+r = random.Random(4)
+def line(i):
+    return json.dumps({"eval": i, "fitness": round(r.uniform(0, 10), 4), "label": r.choice(["BEST", "EQUAL", "WORST"]),
+                       "params": {"speed": round(r.uniform(0, 1), 4), "lean": round(r.uniform(-1, 1), 4)}}) + "\n"
+with open(f"{sys.argv[1]}/history.jsonl", "w") as f:
+    f.write("".join(line(i) for i in range(1, 31)) + "{not json\n")
+with open(f"{sys.argv[1]}/more.jsonl", "w") as f:
+    f.write("".join(line(i) for i in range(31, 41)))
+PY
+  start_and_read_url "$out/run.log" "$kicklab" view "$run" --http 0
+  node "$here/draw_run_check.mjs" "$URL" --chromium "$chromium" --screenshot "$out/viewer-run.png" \
+    --run "$run/history.jsonl" --append "$run/more.jsonl"
+else
+  echo "step 6 skipped: this kicklab's view takes no run folder"
+fi
 echo "viewer end to end: passed (screenshots in $out)"
