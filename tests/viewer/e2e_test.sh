@@ -33,6 +33,8 @@ trap cleanup EXIT
 # Starts "$@" in the background and sets URL to the first http:// URL it prints on stdout.
 start_and_read_url() {
   local log=$1; shift
+  # The background job truncates its log only when it starts: an old run's URL must not be read first.
+  rm -f "$log" "$log.err"
   "$@" > "$log" 2> "$log.err" &
   pids+=($!)
   URL=""
