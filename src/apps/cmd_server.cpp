@@ -65,6 +65,7 @@ struct ServerArgs {
   double duration = 0.0;
   bool no_listen = false;
   std::optional<int> http;  // the browser viewer's port, when given
+  int draw_port = 32769;    // with --http: RoboViz drawings relayed to the page from this UDP port
   std::string viewer_dir = KICKLAB_VIEWER_DIR;
 };
 
@@ -126,11 +127,15 @@ int run_server(const ServerArgs& a) {
     v.port = static_cast<std::uint16_t>(*a.http);
     v.static_dir = a.viewer_dir;
     v.mode = web::ViewerMode::Live;
+    v.draw_port = static_cast<std::uint16_t>(a.draw_port);
     v.name = fmt::format("kicklab server (seed {})", a.seed);
     v.log = [](std::string_view line) { spdlog::info("viewer: {}", line); };
     viewer = std::make_unique<web::ViewerServer>(v);
     viewer->start();
     fmt::print("kicklab server: viewer at {}\n", viewer->url());
+    if (viewer->draw_port() != 0) {
+      fmt::print("kicklab server: drawings on udp {}:{}\n", a.bind, viewer->draw_port());
+    }
     std::fflush(stdout);
     srv->set_monitor_observer([&viewer, &srv](const std::string& message, bool full_state) {
       viewer->publish(message, full_state);
@@ -242,6 +247,11 @@ void register_server_command(CLI::App& app) {
       ->check(CLI::Range(0, 65535));
   cmd->add_option("--viewer-dir", args->viewer_dir, "the built viewer page (npm run build in viewer/)")
       ->capture_default_str();
+  cmd->add_option("--draw-port", args->draw_port,
+                  "with --http: UDP port of RoboViz's drawing protocol, relayed to the page "
+                  "(0 = any free port)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 65535));
   cmd->callback([args] {
     try {
       finish(run_server(*args));

@@ -1,6 +1,8 @@
-// `kicklab view REPLAY`: serves a replay to the browser viewer. The URL is the first line of stdout (what a
-// script or a test with --http 0 waits for); the server runs until SIGINT/SIGTERM. A damaged replay is
-// reported on stderr at once and on the page (HTTP 422 at /api/replay), and the command then exits 1.
+// `kicklab view REPLAY | RUN_FOLDER`: serves a replay, or an optimization run's folder (its history.jsonl,
+// read again at every poll of the page while the run goes on), to the browser viewer. The URL is the first
+// line of stdout (what a script or a test with --http 0 waits for); the server runs until SIGINT/SIGTERM. A
+// damaged replay is reported on stderr at once and on the page (HTTP 422 at /api/replay), and the command
+// then exits 1.
 #include <fmt/format.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -38,17 +40,17 @@ volatile std::sig_atomic_t g_view_signal = 0;
 void on_view_signal(int) { g_view_signal = 1; }
 
 int run_view(const ViewArgs& a) {
-  if (std::filesystem::is_directory(a.target)) {
-    std::fprintf(stderr, "kicklab view: %s is a folder; optimization-run folders are not supported yet\n",
-                 a.target.c_str());
-    return 1;
-  }
   web::ViewerOptions o;
   o.bind = a.bind;
   o.port = static_cast<std::uint16_t>(a.http);
   o.static_dir = a.viewer_dir;
-  o.mode = web::ViewerMode::Replay;
-  o.replay = a.target;
+  if (std::filesystem::is_directory(a.target)) {
+    o.mode = web::ViewerMode::Run;
+    o.run_folder = a.target;
+  } else {
+    o.mode = web::ViewerMode::Replay;
+    o.replay = a.target;
+  }
   o.log = [](std::string_view line) { spdlog::info("{}", line); };
   web::ViewerServer server(o);
   server.start();
@@ -70,9 +72,12 @@ int run_view(const ViewArgs& a) {
 void register_view_command(CLI::App& app) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "view", "serve a replay to the browser viewer; prints the URL (http://ADDR:PORT/) on the first line");
+      "view",
+      "serve a replay or an optimization run's folder to the browser viewer; prints the URL "
+      "(http://ADDR:PORT/) on the first line");
   cmd->add_option("replay", args->target,
-                  "replay file (.log.gz as kicklab match writes, or an uncompressed log)")
+                  "replay file (.log.gz as kicklab match writes, or an uncompressed log), or a run folder "
+                  "holding history.jsonl")
       ->required()
       ->check(CLI::ExistingPath);
   cmd->add_option("--http", args->http, "HTTP port of the viewer (0 = any free port)")

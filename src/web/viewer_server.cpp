@@ -20,7 +20,9 @@
 #include <vector>
 
 #include "match/replay_reader.hpp"
+#include "web/drawing_relay.hpp"
 #include "web/replay_source.hpp"
+#include "web/run_source.hpp"
 #include "web/static_files.hpp"
 
 namespace kicklab::web {
@@ -71,6 +73,9 @@ class Hub {
   void join(const std::shared_ptr<LiveClient>& client);
   void leave(std::uint64_t id, const std::string& why);
   void broadcast(const Message& message, bool full_state);
+  void broadcast_drawing(const Message& frame);
+  void start_drawings(net::io_context& io);
+  std::uint16_t draw_port() const { return drawings_ ? drawings_->port() : 0; }
   std::uint64_t next_client_id() { return next_id_++; }
 
  private:
@@ -86,6 +91,7 @@ class Hub {
   std::map<std::uint64_t, std::shared_ptr<LiveClient>> live_;
   std::uint64_t next_id_ = 1;
   Message last_full_;
+  std::optional<DrawingRelay> drawings_;
 };
 
 // A page on /ws/live: the messages queued for it, written one at a time; its reads only notice the close.
@@ -213,11 +219,15 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return;
     }
     if (path && *path == "/api/info") {
-      const bool replay = hub_.options().mode == ViewerMode::Replay;
-      const nlohmann::json info = {
-          {"mode", replay ? "replay" : "live"},
-          {"name", replay ? hub_.options().replay.filename().string() : hub_.options().name}};
+      const auto& o = hub_.options();
+      nlohmann::json info = {{"mode", "live"}, {"name", o.name}};
+      if (o.mode == ViewerMode::Replay) info = {{"mode", "replay"}, {"name", o.replay.filename().string()}};
+      if (o.mode == ViewerMode::Run) info = {{"mode", "run"}, {"name", run_name(o.run_folder)}};
       respond(http::status::ok, "application/json", info.dump());
+      return;
+    }
+    if (path && *path == "/api/history" && hub_.options().mode == ViewerMode::Run) {
+      serve_history();
       return;
     }
     if (path && *path == "/api/replay" && hub_.options().mode == ViewerMode::Replay) {
@@ -230,6 +240,36 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return;
     }
     serve_file();
+  }
+
+  static std::string run_name(const std::filesystem::path& folder) {
+    const auto name = folder.lexically_normal().filename().string();
+    return name.empty() ? folder.lexically_normal().parent_path().filename().string() : name;
+  }
+
+  void serve_history() {
+    const auto from = history_offset(target());
+    if (!from) {
+      respond(http::status::bad_request, "application/json",
+              nlohmann::json{{"error", "from must be a byte offset (a non-negative integer)"}}.dump());
+      return;
+    }
+    HistorySlice slice;
+    try {
+      slice = read_history(hub_.options().run_folder, *from);
+    } catch (const std::exception& e) {
+      respond(http::status::internal_server_error, "application/json",
+              nlohmann::json{{"error", e.what()}}.dump());
+      return;
+    }
+    if (slice.past_end) {
+      const std::string why = "from is past the end of history.jsonl (" + std::to_string(slice.size) +
+                              " bytes): it was replaced; read again from 0";
+      respond(http::status::range_not_satisfiable, "application/json",
+              nlohmann::json{{"error", why}, {"size", slice.size}}.dump());
+      return;
+    }
+    respond(http::status::ok, "application/x-ndjson; charset=utf-8", std::move(slice.text));
   }
 
   void serve_file() {
@@ -379,8 +419,33 @@ void Hub::accept() {
   });
 }
 
+void Hub::start_drawings(net::io_context& io) {
+  if (!options_.draw_port || options_.mode != ViewerMode::Live) return;
+  try {
+    drawings_.emplace(
+        io, options_.bind, *options_.draw_port,
+        [this](std::string frame) {
+          broadcast_drawing(std::make_shared<const std::string>(std::move(frame)));
+        },
+        [this](const std::string& line) { log(line); });
+  } catch (const std::system_error& e) {
+    // Another viewer (or RoboViz itself) may hold the port: the game and the page go on without drawings.
+    log(std::string(e.what()) + " (" + e.code().message() + "); no debug drawings");
+  }
+}
+
+// Drawings go to every page on /ws/live, also one still waiting for its first full state: the page keeps
+// them apart from monitor messages by their "draw " prefix.
+void Hub::broadcast_drawing(const Message& frame) {
+  std::vector<std::shared_ptr<LiveClient>> clients;
+  clients.reserve(live_.size());
+  for (const auto& [id, client] : live_) clients.push_back(client);
+  for (const auto& client : clients) client->send(frame);
+}
+
 void Hub::shutdown() {
   beast::error_code ec;
+  if (drawings_) drawings_->close();
   if (acceptor_) acceptor_->close(ec);
   for (auto& [id, client] : live_) client->close_now();
   live_.clear();
@@ -452,11 +517,14 @@ void ViewerServer::start() {
   auto impl =
       std::make_unique<Impl>(options_, replay_error_, std::move(check), full_state_request_, live_clients_);
   impl->hub.listen(impl->io);
+  impl->hub.start_drawings(impl->io);
   impl_ = std::move(impl);
   impl_->thread = std::thread([io = &impl_->io] { io->run(); });
 }
 
 std::uint16_t ViewerServer::port() const { return impl_ ? impl_->hub.port() : 0; }
+
+std::uint16_t ViewerServer::draw_port() const { return impl_ ? impl_->hub.draw_port() : 0; }
 
 std::string ViewerServer::url() const {
   std::string host = options_.bind;

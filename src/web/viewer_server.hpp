@@ -8,7 +8,12 @@
 //   GET /api/info        {"mode": "live" | "replay", "name": "<replay file name or server label>"}
 //   GET /api/replay      replay mode: every monitor message of the file, '\n'-terminated, as text/plain;
 //                        HTTP 422 {"error": "<file:line: what>"} when the file is damaged
-//   WS  /ws/live         live mode: each monitor message as one text frame, the first one a full state
+//   WS  /ws/live         live mode: each monitor message as one text frame, the first one a full state;
+//                        with a drawing port, also every debug drawing an agent sent there (RoboViz's UDP
+//                        protocol, drawing_decoder.hpp) as a text frame "draw {json}"
+//   GET /api/history     run mode: history.jsonl of the run folder past ?from=BYTES, whole lines
+//                        (run_source.hpp); 200 with an empty body when nothing new, 416 when from is past the
+//                        end (the file was replaced), 400 when from is not a number
 //
 // It runs on its own thread and io_context (Boost.Beast over boost::asio, out of this header). publish()
 // comes from the simulation thread and never blocks it: a message is handed to the server's thread, which
@@ -26,7 +31,7 @@
 
 namespace kicklab::web {
 
-enum class ViewerMode { Live, Replay };
+enum class ViewerMode { Live, Replay, Run };
 
 struct ViewerOptions {
   std::string bind = "127.0.0.1";
@@ -35,6 +40,8 @@ struct ViewerOptions {
   ViewerMode mode = ViewerMode::Live;
   std::filesystem::path replay;                 // replay mode: the file served at /api/replay
   std::string name = "kicklab server";          // live mode: the label in /api/info
+  std::filesystem::path run_folder;             // run mode: the optimization run's folder
+  std::optional<std::uint16_t> draw_port;       // live mode: relay RoboViz drawings from this UDP port (0: any)
   std::size_t max_queued_bytes = 32u << 20;     // per WebSocket client; past it the client is dropped
   std::size_t replay_piece_bytes = 256u << 10;  // /api/replay is written in pieces of about this size
   std::function<void(std::string_view)> log;    // one line per client dropped, warnings (nothing when empty)
@@ -52,6 +59,7 @@ class ViewerServer {
   void start();
   std::uint16_t port() const;  // the bound port (after start())
   std::string url() const;     // "http://127.0.0.1:PORT/" (the bind address, loopback for 0.0.0.0)
+  std::uint16_t draw_port() const;  // the bound UDP port of the drawing relay (0 when there is none)
   // Replay mode: the damaged file's error (names file and line), served as the 422 of /api/replay.
   const std::optional<std::string>& replay_error() const { return replay_error_; }
 
