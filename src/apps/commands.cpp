@@ -8,6 +8,7 @@ void register_match_command(CLI::App& app);   // cmd_match.cpp
 void register_player_command(CLI::App& app);  // cmd_player.cpp
 void register_replay_command(CLI::App& app);  // cmd_replay.cpp
 void register_view_command(CLI::App& app);    // cmd_view.cpp
+void register_snapshot_command(CLI::App& app);  // cmd_snapshot.cpp
 
 void register_commands(CLI::App& app) {
   register_server_command(app);
@@ -16,6 +17,7 @@ void register_commands(CLI::App& app) {
   register_player_command(app);
   register_replay_command(app);
   register_view_command(app);
+  register_snapshot_command(app);
 }
 
 }  // namespace kicklab::apps
