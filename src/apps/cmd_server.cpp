@@ -134,7 +134,7 @@ int run_server(const ServerArgs& a) {
     viewer->start();
     fmt::print("kicklab server: viewer at {}\n", viewer->url());
     if (viewer->draw_port() != 0) {
-      fmt::print("kicklab server: drawings on udp {}:{}\n", a.bind, viewer->draw_port());
+      fmt::print("kicklab server: drawings on {}:{} (UDP, RoboViz's protocol)\n", a.bind, viewer->draw_port());
     }
     std::fflush(stdout);
     srv->set_monitor_observer([&viewer, &srv](const std::string& message, bool full_state) {

@@ -1,6 +1,7 @@
 // The binary: `kicklab view FILE --http 0` prints the URL on the first line of stdout and serves the API
 // behind it, exits cleanly on SIGTERM; a damaged replay is named on stderr, given to the page as 422, and
-// the exit code is 1. `kicklab server --http 0` streams the running game to pages beside a TCP monitor.
+// the exit code is 1; a run folder is served as its history. `kicklab server --http 0` streams the running
+// game to pages beside a TCP monitor, and relays RoboViz drawings from its --draw-port to them.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -8,6 +9,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <boost/asio/ip/udp.hpp>
 #include <boost/asio/read.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "drawing_datagram.hpp"
 #include "shared_dir.hpp"
 #include "temp_file.hpp"
 #include "web_client.hpp"
@@ -150,6 +153,22 @@ TEST(ViewCommand, DamagedReplayIsReportedOnStderrAndThePage) {
   fs::remove(file);
 }
 
+TEST(ViewCommand, ServesARunFolderAsItsHistory) {
+  const auto folder = kicklab::testing::unique_temp_path("view_run");
+  fs::create_directories(folder);
+  const std::string line = "{\"evaluation\":0,\"fitness\":0.5}\n";
+  std::ofstream(folder / "history.jsonl", std::ios::binary) << line;
+  KicklabProcess view({"view", folder.string(), "--http", "0"});
+  const auto port = port_of(view.next_line());
+  ASSERT_NE(port, 0);
+  EXPECT_EQ(nlohmann::json::parse(http_get(port, "/api/info").body)["mode"], "run");
+  EXPECT_EQ(http_get(port, "/api/history?from=0").body, line);
+  std::ofstream(folder / "history.jsonl", std::ios::binary | std::ios::app) << line;
+  EXPECT_EQ(http_get(port, "/api/history?from=" + std::to_string(line.size())).body, line);
+  EXPECT_EQ(view.terminate(), 0);
+  fs::remove_all(folder);
+}
+
 // Port of "<what> on 127.0.0.1:PORT" in the server's first line.
 std::uint16_t port_after(const std::string& line, const std::string& what) {
   std::smatch m;
@@ -158,14 +177,17 @@ std::uint16_t port_after(const std::string& line, const std::string& what) {
 }
 
 TEST(ServerCommand, StreamsTheGameToPagesBesideATcpMonitor) {
-  KicklabProcess server(
-      {"server", "--port", "0", "--monitor-port", "0", "--http", "0", "--inprocess", "stand:2"});
+  KicklabProcess server({"server", "--port", "0", "--monitor-port", "0", "--http", "0", "--draw-port", "0",
+                         "--inprocess", "stand:2"});
   const auto ports = server.next_line();
   const auto monitor_port = port_after(ports, "monitors");
   ASSERT_NE(monitor_port, 0) << ports;
   const auto url = server.next_line();
   const auto http_port = port_of(url, "kicklab server: viewer at ");
   ASSERT_NE(http_port, 0) << url;
+  const auto drawings = server.next_line();
+  const auto draw_port = port_after(drawings, "drawings");
+  ASSERT_NE(draw_port, 0) << drawings;
   EXPECT_EQ(nlohmann::json::parse(http_get(http_port, "/api/info").body)["mode"], "live");
 
   namespace net = boost::asio;
@@ -194,6 +216,19 @@ TEST(ServerCommand, StreamsTheGameToPagesBesideATcpMonitor) {
   // A page that comes later starts with a full state.
   kicklab::testing::LiveSocket late(http_port);
   EXPECT_NE(late.read().find("(RSG 0 1)"), std::string::npos);
+  // An agent's drawing reaches it among the monitor messages.
+  net::ip::udp::socket agent(io, net::ip::udp::endpoint(net::ip::udp::v4(), 0));
+  kicklab::testing::DrawingDatagram circle;
+  circle.command(1, 0).numbers({1, 2, 0.5, 3}).color({0, 255, 0}).text("me.circle");
+  agent.send_to(net::buffer(circle.bytes()), {net::ip::make_address("127.0.0.1"), draw_port});
+  std::string frame;
+  for (int k = 0; k < 100 && frame.rfind("draw ", 0) != 0; ++k) frame = late.read();
+  ASSERT_EQ(frame.rfind("draw ", 0), 0u) << "no drawing among 100 frames";
+  const auto j = nlohmann::json::parse(frame.substr(5));
+  EXPECT_EQ(j["op"], "circle");
+  EXPECT_EQ(j["set"], "me.circle");
+  EXPECT_DOUBLE_EQ(j["x"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["radius"].get<double>(), 0.5);
   EXPECT_EQ(server.terminate(), 0);
 }
 
