@@ -166,6 +166,9 @@ int run_snapshot(const SnapshotArgs& a) {
   }
   if (!fs::exists(a.out)) throw SnapshotError(script.string() + " wrote no " + a.out);
   const auto [w, h] = png_size(a.out);
+  if (w != static_cast<std::uint32_t>(a.width) || h != static_cast<std::uint32_t>(a.height)) {
+    throw SnapshotError(fmt::format("{} is {}x{}, not the {}x{} asked for", a.out, w, h, a.width, a.height));
+  }
   fmt::print("{}: {}x{} at {} s of {}\n", a.out, w, h, a.at, a.replay);
   return 0;
 }
