@@ -94,7 +94,7 @@ if "$kicklab" server --help 2>&1 | grep -q -- '--draw-port'; then
   start_and_read_url "$out/draw.log" "$kicklab" server --no-listen --inprocess stand:1 --http 0 --no-noise --draw-port 0
   draw_port=""
   for _ in $(seq 1 100); do
-    draw_port=$(cat "$out/draw.log" "$out/draw.log.err" | grep -o -m1 'udp [0-9.]*:[0-9]*' | sed 's/.*://' || true)
+    draw_port=$(cat "$out/draw.log" "$out/draw.log.err" | grep -o -m1 'drawings on [0-9.]*:[0-9]*' | sed 's/.*://' || true)
     [ -n "$draw_port" ] && break
     sleep 0.05
   done
