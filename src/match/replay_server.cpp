@@ -8,6 +8,7 @@
 #include "protocol/framing.hpp"
 #include "protocol/monitor_writer.hpp"
 #include "protocol/parse_error.hpp"
+#include "server/listen.hpp"
 
 namespace kicklab::match {
 
@@ -29,16 +30,6 @@ std::size_t predicates_end(std::string_view message) {
   return std::string_view::npos;
 }
 
-asio::ip::tcp::acceptor make_acceptor(asio::io_context& io, const std::string& bind, std::uint16_t port) {
-  const asio::ip::tcp::endpoint ep(asio::ip::make_address(bind), port);
-  asio::ip::tcp::acceptor a(io);
-  a.open(ep.protocol());
-  a.set_option(asio::ip::tcp::acceptor::reuse_address(true));
-  a.bind(ep);
-  a.listen();
-  return a;
-}
-
 }  // namespace
 
 struct ReplayServer::Monitor {
@@ -57,7 +48,7 @@ ReplayServer::ReplayServer(const std::filesystem::path& file, ReplayServeOptions
     : file_(file),
       options_(std::move(options)),
       reader_(file),
-      acceptor_(make_acceptor(io_, options_.bind, options_.port)),
+      acceptor_(server::make_acceptor(io_, options_.bind, options_.port)),
       timer_(io_) {
   if (!(options_.speed > 0.0)) throw std::invalid_argument("replay speed must be > 0");
 }

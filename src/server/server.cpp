@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "server/listen.hpp"
+
 namespace kicklab::server {
 
 namespace {
@@ -13,16 +15,6 @@ std::string endpoint_text(const asio::ip::tcp::socket& s) {
   const auto ep = s.remote_endpoint(ec);
   if (ec) return "unknown peer";
   return fmt::format("{}:{}", ep.address().to_string(), ep.port());
-}
-
-asio::ip::tcp::acceptor make_acceptor(asio::io_context& io, const std::string& bind, std::uint16_t port) {
-  const asio::ip::tcp::endpoint ep(asio::ip::make_address(bind), port);
-  asio::ip::tcp::acceptor a(io);
-  a.open(ep.protocol());
-  a.set_option(asio::ip::tcp::acceptor::reuse_address(true));
-  a.bind(ep);
-  a.listen();
-  return a;
 }
 
 double seconds(std::chrono::nanoseconds d) { return std::chrono::duration<double>(d).count(); }

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "gzip_lines.hpp"
 #include "temp_file.hpp"
 #include "match/replay_reader.hpp"
 #include "match/replay_server.hpp"
@@ -50,16 +51,6 @@ struct Recording {
 };
 
 fs::path temp_path(const std::string& name) { return kicklab::testing::unique_temp_path(name); }
-
-void write_gz(const fs::path& file, const std::vector<std::string>& lines) {
-  gzFile gz = gzopen(file.c_str(), "wb");
-  ASSERT_NE(gz, nullptr);
-  for (const auto& l : lines) {
-    gzwrite(gz, l.data(), static_cast<unsigned>(l.size()));
-    gzputc(gz, '\n');
-  }
-  gzclose(gz);
-}
 
 std::string read_bytes(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -222,7 +213,7 @@ TEST_F(ReplayTest, GarbageLineIsAnErrorNamingFileAndLine) {
   lines.push_back("this is (not a monitor message");
   lines.push_back(rec().messages[5]);
   const auto bad = temp_path("replay_test_garbage.log.gz");
-  write_gz(bad, lines);
+  kicklab::testing::write_gzip_lines(bad, lines);
   try {
     match::summarize_replay(bad);
     FAIL() << "garbage was read without error";
@@ -242,7 +233,7 @@ TEST_F(ReplayTest, SummaryListsFoulsAndHalfChangesTheStreamCarries) {
   lines[foul_at].insert(1, "(foul 1 2 1 5)");
   lines[half_at].insert(1, "(half 2)");
   const auto file = temp_path("replay_test_foul.log.gz");
-  write_gz(file, lines);
+  kicklab::testing::write_gzip_lines(file, lines);
   const auto s = match::summarize_replay(file);
   ASSERT_EQ(s.fouls.size(), 1u);
   EXPECT_NEAR(s.fouls[0].time, rec().truth[foul_at].time, 1e-4);

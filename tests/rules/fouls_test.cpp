@@ -26,15 +26,6 @@ using referee::FoulType;
 
 constexpr double kCycle = 0.02;
 
-ScenePlayer player(Side side, int unum, double beam_x, double beam_y) {
-  ScenePlayer p;
-  p.side = side;
-  p.unum = unum;
-  p.beam_x = beam_x;
-  p.beam_y = beam_y;
-  return p;
-}
-
 const std::vector<Foul>& fouls(Scene& s) { return s.sim().referee().fouls(); }
 
 // A trainer move with the torso at z = 0 sinks the robot into the ground; ODE throws it out and it lands
@@ -81,7 +72,7 @@ TEST(FoulPlaces, OutsidePositionIsTheTrainersRepos) {
 // A field player on the ground is called after GroundMaxTime = 15 s, held lifted for FoulHoldTime = 0.5 s
 // (z = 1 + 0.01 n) and then beamed to RepositionOutsidePos at z = AgentRadius.
 TEST(FoulIncapable, FieldPlayerOnTheGroundIsCalledAfter15sLiftedThenBeamedOut) {
-  Scene s({player(Side::Left, 2, -5.0, 1.0), player(Side::Right, 2, -5.0, 1.0)});
+  Scene s({ScenePlayer(Side::Left, 2, 0, -5.0, 1.0), ScenePlayer(Side::Right, 2, 0, -5.0, 1.0)});
   lay_down(s, Side::Left, 2, -5.0, 1.0);
   const Eigen::Vector3d lying = s.torso(Side::Left, 2);
   ASSERT_LT(lying.z(), 0.15) << "the robot did not end up lying";
@@ -125,7 +116,7 @@ TEST(FoulIncapable, FieldPlayerOnTheGroundIsCalledAfter15sLiftedThenBeamedOut) {
 
 // The goalie (unum 1) may lie twice as long: GoalieGroundMaxTime = 30 s.
 TEST(FoulIncapable, GoalieOnTheGroundIsCalledAfter30s) {
-  Scene s({player(Side::Left, 5, -5.0, 0.0), player(Side::Right, 1, -9.0, 2.0)});
+  Scene s({ScenePlayer(Side::Left, 5, 0, -5.0, 0.0), ScenePlayer(Side::Right, 1, 0, -9.0, 2.0)});
   lay_down(s, Side::Right, 1, 9.0, -2.0);
   ASSERT_LT(s.torso(Side::Right, 1).z(), 0.15);
   s.play_mode(PlayMode::PlayOn);
@@ -147,7 +138,7 @@ TEST(FoulIncapable, GoalieOnTheGroundIsCalledAfter30s) {
 // rcssserver3d resets every counter while the game is paused: lying 10 s, a pause, then lying again needs
 // the full 15 s.
 TEST(FoulIncapable, APauseResetsTheCounters) {
-  Scene s({player(Side::Left, 3, -4.0, -2.0)});
+  Scene s({ScenePlayer(Side::Left, 3, 0, -4.0, -2.0)});
   lay_down(s, Side::Left, 3, -4.0, -2.0);
   ASSERT_LT(s.torso(Side::Left, 3).z(), 0.15);
   s.play_mode(PlayMode::PlayOn);
@@ -164,7 +155,7 @@ TEST(FoulIncapable, APauseResetsTheCounters) {
 
 // Sitting (torso between 0.15 and 0.25) is "not standing" but not "on the ground": NotStandingMaxTime = 30 s.
 TEST(FoulIncapable, SittingFieldPlayerIsCalledAfter30s) {
-  Scene s({player(Side::Left, 4, -6.0, 2.0)});
+  Scene s({ScenePlayer(Side::Left, 4, 0, -6.0, 2.0)});
   // A sunk move at z = 0.02 lands the robot sitting (measured: torso z 0.19).
   s.trainer("(agent (unum 4)(team Left)(move -6 2 0.02 0))");
   s.run(3.0);
@@ -185,9 +176,9 @@ TEST(FoulIncapable, SittingFieldPlayerIsCalledAfter30s) {
 // Four players in their own penalty area: the one that entered last (not the goalie) is moved just outside
 // it (edge + AgentRadius), the short way, here over the front line at x = -15 + 1.8 + 0.4.
 TEST(FoulIllegalDefence, FourthPlayerEnteringTheAreaIsMovedOut) {
-  Scene s({player(Side::Left, 1, -14.0, 0.0), player(Side::Left, 2, -10.0, -2.0),
-           player(Side::Left, 3, -10.0, 2.0), player(Side::Left, 4, -10.0, 0.0),
-           player(Side::Right, 2, -5.0, 0.0)});
+  Scene s({ScenePlayer(Side::Left, 1, 0, -14.0, 0.0), ScenePlayer(Side::Left, 2, 0, -10.0, -2.0),
+           ScenePlayer(Side::Left, 3, 0, -10.0, 2.0), ScenePlayer(Side::Left, 4, 0, -10.0, 0.0),
+           ScenePlayer(Side::Right, 2, 0, -5.0, 0.0)});
   s.move(Side::Left, 1, -14.5, 0.0);
   s.move(Side::Left, 2, -14.0, -2.0);
   s.move(Side::Left, 3, -14.0, 2.0);
@@ -216,9 +207,9 @@ TEST(FoulIllegalDefence, FourthPlayerEnteringTheAreaIsMovedOut) {
 // When the goalie is the one that enters last, the field player fourth by distance to the own goal goes
 // (here number 2, the farthest), over the nearer side line at |y| = 3.0 + 0.4.
 TEST(FoulIllegalDefence, GoalieEnteringLastPushesOutTheFarthest) {
-  Scene s({player(Side::Left, 1, -10.0, -1.0), player(Side::Left, 2, -10.0, -2.0),
-           player(Side::Left, 3, -10.0, 2.0), player(Side::Left, 4, -10.0, 0.0),
-           player(Side::Right, 2, -5.0, 0.0)});
+  Scene s({ScenePlayer(Side::Left, 1, 0, -10.0, -1.0), ScenePlayer(Side::Left, 2, 0, -10.0, -2.0),
+           ScenePlayer(Side::Left, 3, 0, -10.0, 2.0), ScenePlayer(Side::Left, 4, 0, -10.0, 0.0),
+           ScenePlayer(Side::Right, 2, 0, -5.0, 0.0)});
   s.move(Side::Left, 2, -14.4, -2.2);  // 2.28 m from the goal centre
   s.move(Side::Left, 3, -14.5, 2.0);   // 2.06 m
   s.move(Side::Left, 4, -13.5, 0.5);   // 1.58 m
@@ -242,8 +233,8 @@ TEST(FoulIllegalDefence, GoalieEnteringLastPushesOutTheFarthest) {
 // Robots facing +y, 0.15 m apart front to back, keep touching while they stand (measured: in contact every
 // cycle). A third one joining a pair makes a group of 3 > MaxTouchGroupSize 2.
 TEST(FoulTouching, ThirdPlayerJoiningAPairIsPushedFromTheGroup) {
-  Scene s({player(Side::Left, 2, -6.0, 0.0), player(Side::Left, 3, -6.0, 2.0),
-           player(Side::Left, 4, -6.0, 4.0), player(Side::Right, 2, -5.0, 0.0)});
+  Scene s({ScenePlayer(Side::Left, 2, 0, -6.0, 0.0), ScenePlayer(Side::Left, 3, 0, -6.0, 2.0),
+           ScenePlayer(Side::Left, 4, 0, -6.0, 4.0), ScenePlayer(Side::Right, 2, 0, -5.0, 0.0)});
   s.move(Side::Left, 2, -5.0, 0.0, 90.0);
   s.move(Side::Left, 3, -5.0, 0.15, 90.0);
   s.play_mode(PlayMode::PlayOn);
@@ -269,8 +260,8 @@ TEST(FoulTouching, ThirdPlayerJoiningAPairIsPushedFromTheGroup) {
 // An opponent joining a pair: its team is the minority, so one of the pair goes (rcssserver3d's last
 // opponent in the group; here the left player with the higher connection order, number 3, at the far end).
 TEST(FoulTouching, OpponentJoiningAPairPushesOneOfThePair) {
-  Scene s({player(Side::Left, 2, -6.0, 0.0), player(Side::Left, 3, -6.0, 2.0),
-           player(Side::Right, 2, -5.0, 0.0)});
+  Scene s({ScenePlayer(Side::Left, 2, 0, -6.0, 0.0), ScenePlayer(Side::Left, 3, 0, -6.0, 2.0),
+           ScenePlayer(Side::Right, 2, 0, -5.0, 0.0)});
   s.move(Side::Left, 3, -5.0, 0.0, 90.0);
   s.move(Side::Left, 2, -5.0, 0.15, 90.0);
   s.play_mode(PlayMode::PlayOn);
@@ -287,7 +278,7 @@ TEST(FoulTouching, OpponentJoiningAPairPushesOneOfThePair) {
 
 // Two opponents standing in contact: no touching foul (2 is allowed) and no charging (nobody moves).
 TEST(FoulTouching, TwoStandingOpponentsInContactAreNoFoul) {
-  Scene s({player(Side::Left, 2, -6.0, 0.0), player(Side::Right, 2, -6.0, 0.0)});
+  Scene s({ScenePlayer(Side::Left, 2, 0, -6.0, 0.0), ScenePlayer(Side::Right, 2, 0, -6.0, 0.0)});
   s.move(Side::Left, 2, -5.0, 0.0, 90.0);
   s.move(Side::Right, 2, -5.0, 0.15, 90.0);
   s.play_mode(PlayMode::PlayOn);
@@ -319,8 +310,8 @@ std::vector<referee::Player> referee_players(Scene& s) {
 // its third nearest 1.0 m from it; the nearest may stay. The kick-off team is exempt at its kick-off.
 // rcssserver3d 0.7.3 (all three distances 0) calls nothing here.
 TEST(FoulCrowding, SecondAndThirdNearestTooCloseToTheBallWhenAnOpponentIsThere) {
-  Scene s({player(Side::Left, 2, -6.0, 0.0), player(Side::Left, 3, -6.0, 2.0),
-           player(Side::Left, 4, -6.0, 4.0), player(Side::Right, 2, -6.0, 0.0)});
+  Scene s({ScenePlayer(Side::Left, 2, 0, -6.0, 0.0), ScenePlayer(Side::Left, 3, 0, -6.0, 2.0),
+           ScenePlayer(Side::Left, 4, 0, -6.0, 4.0), ScenePlayer(Side::Right, 2, 0, -6.0, 0.0)});
   s.move(Side::Left, 2, -0.3, 0.0);   // nearest the ball at the centre
   s.move(Side::Left, 3, 0.0, -0.38);  // second, 0.38 <= 0.4
   s.move(Side::Left, 4, 0.0, 0.9);    // third, 0.9 <= 1.0

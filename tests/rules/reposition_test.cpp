@@ -39,23 +39,13 @@ struct Placed {
   double y;
 };
 
-// A standing player of robot type 0 that beams to (beam_x, beam_y) on its own side.
-ScenePlayer standing(Side side, int unum, double beam_x, double beam_y) {
-  ScenePlayer p;
-  p.side = side;
-  p.unum = unum;
-  p.beam_x = beam_x;
-  p.beam_y = beam_y;
-  return p;
-}
-
 std::unique_ptr<Scene> scene_with(const std::vector<Placed>& placed, const Eigen::Vector2d& ball) {
   std::vector<ScenePlayer> players;
   int per_team[2] = {0, 0};
   for (const auto& p : placed) {
     // Beams 1.2 m apart along each team's own side; the trainer moves them afterwards.
     const int k = per_team[p.side == Side::Left ? 0 : 1]++;
-    players.push_back(standing(p.side, p.unum, -14.0 + 1.2 * k, -9.0));
+    players.push_back(ScenePlayer(p.side, p.unum, 0, -14.0 + 1.2 * k, -9.0));
     // Up to five of type 0, then the other types in turn (a full team must mix types, 2.5).
     players.back().type = k < 5 ? 0 : 1 + (k - 5) % 4;
   }
@@ -378,7 +368,7 @@ std::unique_ptr<Scene> game_with(const std::vector<Placed>& placed, const Eigen:
 constexpr double kSway = 0.05;
 
 TEST(RepositionGame, BeforeKickOffSendsAPlayerBackToItsHalf) {
-  Scene s({standing(Side::Left, 1, -5.0, 0.0), standing(Side::Right, 2, -5.0, 0.0)});
+  Scene s({ScenePlayer(Side::Left, 1, 0, -5.0, 0.0), ScenePlayer(Side::Right, 2, 0, -5.0, 0.0)});
   s.move(Side::Left, 1, 1.0, 3.0);  // the left player walks into the right half
   s.run_cycles(4);
   ASSERT_EQ(s.mode(), PlayMode::BeforeKickOff);

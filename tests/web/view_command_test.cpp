@@ -7,7 +7,6 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <boost/asio/ip/udp.hpp>
 #include <boost/asio/read.hpp>
@@ -20,6 +19,7 @@
 #include <vector>
 
 #include "drawing_datagram.hpp"
+#include "gzip_lines.hpp"
 #include "shared_dir.hpp"
 #include "temp_file.hpp"
 #include "web_client.hpp"
@@ -101,22 +101,11 @@ std::uint16_t port_of(const std::string& url, const std::string& prefix = "") {
   return static_cast<std::uint16_t>(std::stoi(m[1].str()));
 }
 
-// A short replay: three monitor messages, gzip-compressed.
-void write_replay(const fs::path& file, const std::vector<std::string>& lines) {
-  gzFile gz = gzopen(file.c_str(), "wb");
-  ASSERT_NE(gz, nullptr);
-  for (const auto& l : lines) {
-    gzwrite(gz, l.data(), static_cast<unsigned>(l.size()));
-    gzputc(gz, '\n');
-  }
-  gzclose(gz);
-}
-
 TEST(ViewCommand, PrintsTheUrlFirstAndServesTheReplay) {
   const auto file = kicklab::testing::unique_temp_path("view_command.log.gz");
   const std::vector<std::string> lines = {"((time 0)(half 1))(RSG 0 1)((nd TRF))",
                                           "((time 0.04))(RDS 0 1)((nd))", "((time 0.08))(RDS 0 1)((nd))"};
-  write_replay(file, lines);
+  kicklab::testing::write_gzip_lines(file, lines);
   const auto empty_dir = kicklab::testing::unique_temp_path("view_command_page");
   fs::create_directories(empty_dir);
   std::ofstream(empty_dir / "index.html") << "<title>page</title>";
