@@ -133,8 +133,7 @@ std::optional<double> Referee::pass_score_wait(Side side) const {
   return std::max(0.0, w->until - now_);
 }
 
-void Referee::note_touches(GameState& game, const sim::World& world, const std::vector<BallTouch>& touches) {
-  (void)game;
+void Referee::note_touches(const sim::World& world, const std::vector<BallTouch>& touches) {
   if (touches.empty()) return;
   last_touch_ = touches.front();
   last_touch_time_ = now_;
@@ -175,7 +174,6 @@ void Referee::update(GameState& game, sim::World& world, const std::vector<Playe
                      const std::vector<BallTouch>& touches) {
   const double dt = spec_.physics.cycle;
   now_ += dt;
-  players_ = players;
   connected_players_ = players.size();
   // A mode set by someone else (trainer, monitor, the clock at half time) starts its own timers here.
   if (!seen_changes_valid_ || game.play_mode_changes() != seen_changes_) {
@@ -188,7 +186,7 @@ void Referee::update(GameState& game, sim::World& world, const std::vector<Playe
   } else {
     mode_time_ += dt;
   }
-  note_touches(game, world, touches);
+  note_touches(world, touches);
   const bool touched = !touches.empty();
   for (auto& w : pass_wait_) {
     if (w && now_ > w->until + 1e-9) w.reset();

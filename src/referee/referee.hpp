@@ -95,7 +95,7 @@ class Referee {
   void change(GameState& game, PlayMode m);
   void collect_fouls();  // appends the foul referees' new fouls to all_fouls_
   void place_ball(sim::World& world, const Eigen::Vector3d& p);
-  void note_touches(GameState& game, const sim::World& world, const std::vector<BallTouch>& touches);
+  void note_touches(const sim::World& world, const std::vector<BallTouch>& touches);
   bool check_taker_double_touch(GameState& game);
   bool check_goal(GameState& game, sim::World& world, const Eigen::Vector3d& ball);
   bool check_out(GameState& game, sim::World& world, const Eigen::Vector3d& ball);
@@ -128,7 +128,6 @@ class Referee {
   Eigen::Vector3d last_in_field_ = Eigen::Vector3d::Zero();
   std::optional<KickTaken> kick_taken_;     // the taker's double touch is checked while set
   std::optional<KickTaken> kick_off_taker_;  // the kick-off team may not score while set
-  std::vector<Player> players_;              // of this update
   std::size_t connected_players_ = 0;
   double pass_mode_end_[2] = {-1e9, -1e9};   // when each team's last pass mode ended (now_)
   std::optional<PassWait> pass_wait_[2];
