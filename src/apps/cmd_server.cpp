@@ -103,6 +103,9 @@ int run_server(const ServerArgs& a) {
   std::vector<server::ScriptedAgentConfig> agents;
   if (!a.inprocess.empty()) agents = server::parse_inprocess_list(a.inprocess);
 
+  // Before any port is printed: whoever reads it may stop us at once.
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   std::unique_ptr<server::Server> srv;
   try {
     srv = std::make_unique<server::Server>(o);
@@ -147,8 +150,6 @@ int run_server(const ServerArgs& a) {
   for (const auto& c : agents)
     ids.push_back(srv->add_inprocess_agent(std::make_unique<server::ScriptedAgent>(c)));
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   const auto stop_on_signal = [](const server::Simulation&) { return g_signal != 0; };
 
   if (a.duration <= 0.0) {

@@ -52,6 +52,9 @@ int run_view(const ViewArgs& a) {
     o.replay = a.target;
   }
   o.log = [](std::string_view line) { spdlog::info("{}", line); };
+  // Before the URL goes out: whoever reads it may stop us at once.
+  std::signal(SIGINT, on_view_signal);
+  std::signal(SIGTERM, on_view_signal);
   web::ViewerServer server(o);
   server.start();
   fmt::print("{}\n", server.url());
@@ -60,8 +63,6 @@ int run_view(const ViewArgs& a) {
     std::fprintf(stderr, "kicklab view: %s\n", server.replay_error()->c_str());
     std::fflush(stderr);
   }
-  std::signal(SIGINT, on_view_signal);
-  std::signal(SIGTERM, on_view_signal);
   while (g_view_signal == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   server.stop();
   return server.replay_error() ? 1 : 0;
