@@ -1,2 +1,2 @@
 find_package(ZLIB REQUIRED)
-kicklab_library(match DEPS kicklab_server ZLIB::ZLIB nlohmann_json::nlohmann_json)
+kicklab_library(match DEPS kicklab_server kicklab_agent ZLIB::ZLIB nlohmann_json::nlohmann_json)

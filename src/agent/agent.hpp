@@ -1,0 +1,63 @@
+#pragma once
+// kicklab's agent: one object per player that reads the perception string of each cycle and answers with
+// the action string, with nothing else between it and the server. The same object plays over TCP
+// (`kicklab agent`, tcp_client.hpp) against kicklab's server or a real rcssserver3d, and in-process inside
+// kicklab's server (match/ wraps it as a server::InProcessAgent), with identical behaviour.
+//
+// Each cycle: parse -> WorldModel::update (with last cycle's odometry) -> behaviour -> MotionManager ->
+// hinge velocities; plus (init ...) on the first perception, (beam ...) when the behaviour asks and the play
+// mode allows, (say ...) and (syn). The module order is checked at construction (core/module.hpp).
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "agent/core/parameters.hpp"
+#include "agent/world/representations.hpp"
+
+namespace kicklab::agent {
+
+class WorldModel;
+class MotionManager;
+
+struct AgentConfig {
+  std::string team = "kicklab";
+  int unum = 0;          // 0: the server picks
+  int robot_type = 0;    // 0..4 (nao_hetero.rsg)
+  std::vector<std::filesystem::path> param_files;  // overlays after the defaults (core/parameters.hpp)
+  std::filesystem::path data_dir;                  // KICKLAB_DATA_DIR when empty
+  std::uint64_t seed = 0;                          // the world model's random choices
+  bool sync = true;                                // append (syn) to every reply (harmless in real time)
+};
+
+class Agent {
+ public:
+  explicit Agent(AgentConfig config);  // throws on a bad parameter, skill or data file (naming it)
+  ~Agent();
+  Agent(const Agent&) = delete;
+  Agent& operator=(const Agent&) = delete;
+
+  // The first message: (scene rsg/agent/nao/nao_hetero.rsg <type>).
+  std::string connect();
+  // The reply to one perception. A malformed perception is counted (faults()) and answered with (syn)
+  // only, keeping the last good state.
+  std::string act(std::string_view perception);
+
+  const WorldModel& world() const;
+  const MotionManager& motion() const;
+  const Parameters& parameters() const;
+  const AgentConfig& config() const { return config_; }
+  std::uint64_t cycles() const { return cycles_; }
+  std::uint64_t faults() const { return faults_; }
+  std::uint64_t lost_cycles() const { return lost_cycles_; }  // perceptions more than 0.02 s apart
+
+ private:
+  struct Impl;
+  AgentConfig config_;
+  std::unique_ptr<Impl> impl_;
+  std::uint64_t cycles_ = 0, faults_ = 0, lost_cycles_ = 0;
+};
+
+}  // namespace kicklab::agent

@@ -1,0 +1,1 @@
+kicklab_library(agent_behavior DEPS kicklab_agent_motion kicklab_agent_world kicklab_agent_core)

@@ -1,0 +1,1 @@
+kicklab_library(agent_motion DEPS kicklab_agent_world kicklab_agent_core kicklab_robot Eigen3::Eigen)

@@ -1,0 +1,54 @@
+#pragma once
+// The motion layer: turns a MotionRequest into this cycle's hinge velocities and reports the odometry.
+//   Stand: the "stand" skill once, then its targets held (the crouched posture walks start from);
+//   Skill: the named skill played to its end (a skill is not cut short by a new request, except that a
+//          fall detected while standing always wins: the behaviour asks for a get-up);
+//   head: scanning (amplitude and period from "motion.head_scan.*" parameters) or held angles, unless
+//         the playing skill sets head targets itself.
+// Joint targets then go through the JointController (PID, joint_control.hpp).
+#include <string_view>
+#include <vector>
+
+#include "agent/core/module.hpp"
+#include "agent/core/parameters.hpp"
+#include "agent/motion/joint_control.hpp"
+#include "agent/motion/joint_request.hpp"
+#include "agent/motion/motion_request.hpp"
+#include "agent/motion/skill.hpp"
+#include "agent/motion/skill_player.hpp"
+#include "agent/world/representations.hpp"
+#include "robot/model.hpp"
+
+namespace kicklab::agent {
+
+class MotionManager {
+ public:
+  static constexpr std::string_view kName = "MotionManager";
+  using Requires = agent::Requires<MotionRequest, BodyState, GameInfo>;
+  using Provides = agent::Provides<JointRequest, Odometry>;
+
+  // `model` and `skills` must outlive the manager.
+  MotionManager(const robot::RobotModel& model, const Parameters& params, const SkillLibrary& skills);
+  void update(const MotionRequest& request, const BodyState& body, const GameInfo& game);
+
+  const JointRequest& joints() const { return request_; }
+  const std::vector<double>& velocities() const { return velocities_; }  // rad/s, model order
+  const Odometry& odometry() const { return odometry_; }
+  // The skill being played ("" when none), and whether it is still running.
+  std::string_view playing() const;
+  bool busy() const { return !player_.is_ready(); }
+
+ private:
+  const robot::RobotModel& model_;
+  const SkillLibrary& skills_;
+  JointController controller_;
+  SkillPlayer player_;
+  JointRequest request_;
+  std::vector<double> velocities_;
+  Odometry odometry_;
+  std::string playing_;
+  bool standing_ = false;
+  double scan_amplitude_ = 0.0, scan_period_ = 1.0, head_time_ = 0.0;
+};
+
+}  // namespace kicklab::agent

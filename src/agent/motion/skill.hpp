@@ -1,0 +1,102 @@
+#pragma once
+// The skill language: keyframe skills in text files under data/skills/ (UT Austin Villa's format, so their
+// skill files read with only the joint names checked). A file holds any number of skills:
+//
+//   # a comment, to the end of the line
+//   STARTSKILL getup_back
+//   STARTSTATE                                 # one keyframe
+//     reset ARM_LEFT ARM_RIGHT LEG_LEFT LEG_RIGHT end    # targets of these limbs -> 0, scales -> 1
+//     settar lle3 ( 50 + $kick_p1 ) lle4 -95 end         # set targets, degrees
+//     inctar EFF_LL3 19 EFF_LL4 -40 end                  # add to the current targets, degrees
+//     setscale lle3 3 lle4 ( 3 + $s ) end                # scale the joint controller's gains
+//     setfoot LEG_LEFT 0.055 0.01 -0.30 0 -5 0 end       # foot body pose in the torso frame (m, m, m,
+//                                                        #   roll, pitch, yaw in deg) through leg IK
+//     wait 0.3 end                                       # the keyframe lasts 0.3 s
+//   ENDSTATE
+//   ...
+//   ENDSKILL
+//   REFLECTSKILL getup_back getup_back_mirrored          # left <-> right mirror of a whole skill
+//
+// Joints: kicklab's effector names (he1, he2, lae1..4, rae1..4, lle1..7, rle1..7) or UT's (EFF_H1, EFF_H2,
+// EFF_LA1..4, EFF_RA1..4, EFF_LL1..7, EFF_RL1..7). Limbs: HEAD, ARM_LEFT, ARM_RIGHT, LEG_LEFT, LEG_RIGHT.
+// Values: arithmetic over numbers and named parameters ($name, letters, digits, '_' and '.'), with + - * /,
+// unary minus and parentheses. Parameters come from Parameters (layered files), evaluated when the skill
+// library is loaded, so an optimizer leaves a number open by writing a parameter file.
+//
+// Semantics (SkillPlayer): when a skill starts, every target is the joint's current angle and every scale
+// 1. A keyframe's macros run once, in order, when it starts; the keyframe then lasts its wait (0 when it has
+// none) and the next one starts. The skill is done after its last keyframe's wait. Mirroring swaps left
+// and right joints and flips the sign of a joint whose mirrored axis is opposite (computed from the model's
+// joint axes, not from a table); a mirrored setfoot negates x, roll and yaw.
+//
+// Errors (SkillError): "data/skills/getup.skl:12:9: unknown joint 'EFF_LL9'", "...: unknown parameter
+// '$kick_p9'", "...: expected 'end'", "...: setfoot target unreachable: <why>", a skill defined twice, a
+// REFLECTSKILL of an unknown skill, a joint the robot type does not have.
+#include <cstddef>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "agent/core/parameters.hpp"
+#include "robot/model.hpp"
+
+namespace kicklab::agent {
+
+class SkillError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// One macro of a keyframe, resolved against the robot model: angles in rad, joints as model indices.
+struct SkillOp {
+  enum class Kind { SetTarget, IncTarget, SetScale, Reset } kind = Kind::SetTarget;
+  std::size_t joint = 0;  // RobotModel::joints index
+  double value = 0.0;     // rad for targets, factor for scales (unused for Reset)
+};
+
+struct Keyframe {
+  std::vector<SkillOp> ops;  // in file order; setfoot and reset are expanded into per-joint ops
+  double wait = 0.0;         // s
+  std::string where;         // "data/skills/getup.skl:12" (of STARTSTATE), for messages
+};
+
+struct Skill {
+  std::string name;
+  std::string where;  // file:line of STARTSKILL (or of REFLECTSKILL)
+  std::vector<Keyframe> keyframes;
+  double duration() const;  // sum of waits
+};
+
+// The skills of one robot type with one parameter set.
+class SkillLibrary {
+ public:
+  SkillLibrary(const robot::RobotModel& model, const Parameters& params);
+  void load_file(const std::filesystem::path& file);
+  void load_text(std::string_view text, std::string_view origin);
+  // Every *.skl in `dir`, in name order.
+  void load_dir(const std::filesystem::path& dir);
+
+  bool has(std::string_view name) const;
+  // Throws SkillError listing the known skills when absent.
+  const Skill& get(std::string_view name) const;
+  std::vector<std::string> names() const;
+
+ private:
+  const robot::RobotModel& model_;
+  const Parameters& params_;
+  std::vector<Skill> skills_;
+};
+
+// data_dir/skills (KICKLAB_DATA_DIR/skills when empty).
+std::filesystem::path skills_dir(const std::filesystem::path& data_dir = {});
+
+// The joint a joint mirrors to and the sign its angle takes (from the model's axes): lle2 -> (rle2, -1).
+struct MirroredJoint {
+  std::size_t joint = 0;
+  double sign = 1.0;
+};
+MirroredJoint mirror_joint(const robot::RobotModel& model, std::size_t joint);
+
+}  // namespace kicklab::agent

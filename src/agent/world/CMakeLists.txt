@@ -1,0 +1,1 @@
+kicklab_library(agent_world DEPS kicklab_agent_core kicklab_protocol kicklab_robot Eigen3::Eigen)

@@ -1,0 +1,1 @@
+kicklab_test(agent_core DEPS kicklab_agent_core)
