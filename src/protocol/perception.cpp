@@ -75,20 +75,26 @@ See parse_see(const Value& see) {
     if (head.empty()) fail(item, "See: item without a name");
     if (head == "P") {
       SeenPlayer player;
+      bool has_team = false, has_id = false;
       for (Value part = item.first().next(); part.valid(); part = part.next()) {
         if (!part.is_list()) fail(part, "P: expected a list");
         const std::string_view ph = part.head();
         if (ph == "team") {
           if (part.size() != 2) fail(part, "P: (team <name>) expected");
           player.team = atom_or_fail(part[1], "team");
+          has_team = true;
         } else if (ph == "id") {
           if (part.size() != 2) fail(part, "P: (id <unum>) expected");
           player.id = integer(part[1], "id");
+          has_id = true;
         } else {
           if (ph.empty()) fail(part, "P: body part without a name");
           player.parts.push_back(SeenPart{std::string(ph), object_polar(part)});
         }
       }
+      // rcssserver3d always names the player: a P without (team T) and (id N) is malformed (and could not
+      // be written back).
+      if (!has_team || !has_id) fail(item, "P: expected (P (team <name>) (id <unum>) ...)");
       out.players.push_back(std::move(player));
     } else if (head == "L") {
       if (item.size() != 3) fail(item, "L: expected (L (pol ...) (pol ...))");

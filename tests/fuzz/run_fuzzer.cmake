@@ -12,6 +12,7 @@ set(_builtin
   "(ball (pos 1.0 2.0 0.042)(vel 0 0 0))(agent (unum 1)(team Left)(move -6.0 -1.0 0.4 90))(playMode PlayOn)"
   "(kickOff None)(score (left 2)(right 1))(select)(kill (unum 2)(team Left))(repos (unum 1)(team Right))(reqfullstate)(killsim)"
   "(time (now 1.16))(GS (unum 1) (team left) (sl 0) (sr 0) (t 0.00) (pm BeforeKickOff))(hear Test 0.00 self hi)(GYR (n torso) (rt -0.00 -0.00 0.00))(ACC (n torso) (a -0.00 -0.00 29.42))(HJ (n hj1) (ax 0.00))(FRP (n lf) (c 0.00 -0.01 -0.01) (f -0.00 -0.01 103.49))"
+  "(See (P (id 0)) (P (team Test) (id 2)))"
   "(See (G2R (pol 18.03 -9.44 0.86)) (B (pol 18.57 -5.03 -1.50)) (P (team Test) (id 1) (head (pol 0.19 -34.70 -21.03))) (L (pol 7.41 59.93 -4.03) (pol 5.13 -60.08 -6.13)))"
   "((FieldLength 30)(play_modes BeforeKickOff PlayOn)(time 0)(play_mode 0))(RSG 0 1)((nd TRF (SLT 1 0 0 0 0 1 0 0 0 0 1 0 1 2 0 1)(nd StaticMesh (load models/soccerball.obj))))\n((time 0.04))(RDS 0 1)((nd (SLT 1 0 0 0 0 1 0 0 0 0 1 0 3 2 0 1)(nd StaticMesh)))")
 set(_n 0)

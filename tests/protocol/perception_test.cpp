@@ -103,6 +103,10 @@ TEST(Perception, MalformedMessagesThrowParseErrorWithTheOffset) {
       {"(GS (sl 0) (sr 0) (t 0.00))", 0},     // missing pm
       {"(GS (team up) (pm PlayOn))", 10},     // bad side
       {"(time (now 1.00))atom", 17},          // atom at top level
+      // A player without its team or number (found by fuzz_protocol: it was written back as "(team )").
+      {"(See (P (id 0)))", 5},
+      {"(See (P (team Test) (head (pol 1 2 3))))", 5},
+      {"(See (P))", 5},
   };
   for (const Case& c : cases) {
     try {
