@@ -1,1 +1,3 @@
-kicklab_library(agent_motion DEPS kicklab_agent_world kicklab_agent_core kicklab_robot Eigen3::Eigen)
+# Joint control, the skill language and its player, the motion manager. Uses the world's representations
+# (plain structs in agent/world/representations.hpp) only as headers, so it does not link agent_world.
+kicklab_library(agent_motion DEPS kicklab_agent_core kicklab_robot kicklab_protocol Eigen3::Eigen fmt::fmt)

@@ -2,9 +2,10 @@
 // Per-joint PID control: target angle -> hinge velocity command (rad/s), the hinge effector's value
 // (rcssserver3d.md 2.5: the value is ODE's motor target velocity, clamped to the joint's max speed).
 //   e = target - angle (rad);  v = scale * (kp * e + ki * sum(e * dt) + kd * (e - e_prev) / dt)
-// clamped to +-max_speed of the model's joint. Gains from Parameters: "joint_control.kp", ".ki", ".kd" for
-// every joint, overridden per joint by "joint_control.<effector>.kp" etc. when declared (e.g. the head).
-// UT Austin Villa's P = 0.15 per degree is kp = 8.6 per radian.
+// clamped to +-max_speed of the model's joint. The target is first clamped to the joint's range (a stop
+// cannot be passed, so the error is measured to the stop). Gains from Parameters: "joint_control.kp", ".ki",
+// ".kd" for every joint, overridden per joint by "joint_control.<effector>.kp" etc. when declared (e.g. the
+// head). UT Austin Villa's P = 0.15 per degree is kp = 8.6 per radian.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -20,7 +21,8 @@ class JointController {
   JointController(const robot::RobotModel& model, const Parameters& params);
   // Velocities (rad/s, model order) for this cycle; `dt` = time since the previous call (0.02 s, more
   // when cycles were lost). Inactive joints get 0 and their integral is cleared.
-  const std::vector<double>& control(const JointRequest& request, const std::vector<double>& angles, double dt);
+  const std::vector<double>& control(const JointRequest& request, const std::vector<double>& angles,
+                                     double dt);
   void reset();  // clears integrals and previous errors
   double kp(std::size_t joint) const { return kp_[joint]; }
 
@@ -28,7 +30,7 @@ class JointController {
   const robot::RobotModel& model_;
   std::vector<double> kp_, ki_, kd_;
   std::vector<double> integral_, previous_error_, out_;
-  bool first_ = true;
+  std::vector<bool> has_previous_;  // no derivative on a joint's first active cycle (no previous error)
 };
 
 }  // namespace kicklab::agent

@@ -6,6 +6,8 @@
 //   head: scanning (amplitude and period from "motion.head_scan.*" parameters) or held angles, unless
 //         the playing skill sets head targets itself.
 // Joint targets then go through the JointController (PID, joint_control.hpp).
+#include <cstddef>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -39,16 +41,22 @@ class MotionManager {
   bool busy() const { return !player_.is_ready(); }
 
  private:
+  void start(std::string_view name, const std::vector<double>& angles);
+  void head(const MotionRequest& request, double dt);
+
   const robot::RobotModel& model_;
   const SkillLibrary& skills_;
   JointController controller_;
   SkillPlayer player_;
   JointRequest request_;
+  std::vector<double> angles_;  // this cycle's joint angles, model order
   std::vector<double> velocities_;
   Odometry odometry_;
   std::string playing_;
-  bool standing_ = false;
-  double scan_amplitude_ = 0.0, scan_period_ = 1.0, head_time_ = 0.0;
+  bool standing_ = false;              // playing or holding the stand skill
+  bool skill_sets_head_ = false;       // the current skill has head targets of its own
+  std::size_t head_yaw_, head_pitch_;  // he1, he2 (npos when the model has none)
+  double scan_amplitude_ = 0.0, scan_period_ = 1.0, head_time_ = 0.0;  // rad, s, s
 };
 
 }  // namespace kicklab::agent

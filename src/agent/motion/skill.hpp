@@ -10,7 +10,9 @@
 //     inctar EFF_LL3 19 EFF_LL4 -40 end                  # add to the current targets, degrees
 //     setscale lle3 3 lle4 ( 3 + $s ) end                # scale the joint controller's gains
 //     setfoot LEG_LEFT 0.055 0.01 -0.30 0 -5 0 end       # foot body pose in the torso frame (m, m, m,
-//                                                        #   roll, pitch, yaw in deg) through leg IK
+//                                                        #   roll, pitch, yaw in deg) through leg IK;
+//                                                        #   roll about y (forward), pitch about x (right),
+//                                                        #   yaw about z: R = Rz(yaw) Ry(roll) Rx(pitch)
 //     wait 0.3 end                                       # the keyframe lasts 0.3 s
 //   ENDSTATE
 //   ...
@@ -20,8 +22,10 @@
 // Joints: kicklab's effector names (he1, he2, lae1..4, rae1..4, lle1..7, rle1..7) or UT's (EFF_H1, EFF_H2,
 // EFF_LA1..4, EFF_RA1..4, EFF_LL1..7, EFF_RL1..7). Limbs: HEAD, ARM_LEFT, ARM_RIGHT, LEG_LEFT, LEG_RIGHT.
 // Values: arithmetic over numbers and named parameters ($name, letters, digits, '_' and '.'), with + - * /,
-// unary minus and parentheses. Parameters come from Parameters (layered files), evaluated when the skill
-// library is loaded, so an optimizer leaves a number open by writing a parameter file.
+// unary minus and parentheses. As in UT's files, a binary operator must be inside parentheses ("( 50 +
+// $kick_p1 )"; "-40", "$s" and "-$s" need none), so "setfoot LEG_LEFT 0 -1 0 ..." reads as three values.
+// Parameters come from Parameters (layered files), evaluated when the skill library is loaded, so an
+// optimizer leaves a number open by writing a parameter file.
 //
 // Semantics (SkillPlayer): when a skill starts, every target is the joint's current angle and every scale
 // 1. A keyframe's macros run once, in order, when it starts; the keyframe then lasts its wait (0 when it has
@@ -40,6 +44,7 @@
 #include <vector>
 
 #include "agent/core/parameters.hpp"
+#include "agent/motion/skill_source.hpp"
 #include "robot/model.hpp"
 
 namespace kicklab::agent {
@@ -84,9 +89,11 @@ class SkillLibrary {
   std::vector<std::string> names() const;
 
  private:
+  void add(skill_detail::SkillSource source);  // expands it; a name defined twice is an error
   const robot::RobotModel& model_;
   const Parameters& params_;
   std::vector<Skill> skills_;
+  std::vector<skill_detail::SkillSource> sources_;  // as written, for REFLECTSKILL (same order as skills_)
 };
 
 // data_dir/skills (KICKLAB_DATA_DIR/skills when empty).

@@ -1,0 +1,98 @@
+#include "agent/motion/motion_manager.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace kicklab::agent {
+
+namespace {
+
+constexpr std::string_view kStandSkill = "stand";
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+bool sets_joints(const Skill& skill, std::size_t a, std::size_t b) {
+  for (const auto& k : skill.keyframes) {
+    for (const auto& op : k.ops) {
+      if (op.joint == a || op.joint == b) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+MotionManager::MotionManager(const robot::RobotModel& model, const Parameters& params,
+                             const SkillLibrary& skills)
+    : model_(model),
+      skills_(skills),
+      controller_(model, params),
+      head_yaw_(model.joint_by_effector("he1")),
+      head_pitch_(model.joint_by_effector("he2")) {
+  request_.resize(model.joints.size());
+  velocities_.assign(model.joints.size(), 0.0);
+  scan_amplitude_ = params.get("motion.head_scan.amplitude_deg") * kRadPerDeg;
+  scan_period_ = params.get("motion.head_scan.period_s");
+  if (!(scan_period_ > 0.0)) {
+    throw ParameterError("motion.head_scan.period_s must be positive (" +
+                         params.origin("motion.head_scan.period_s") + ")");
+  }
+  skills_.get(kStandSkill);  // fails now, naming the known skills, rather than at the first Stand request
+}
+
+std::string_view MotionManager::playing() const {
+  return player_.current() == nullptr ? std::string_view() : std::string_view(player_.current()->name);
+}
+
+void MotionManager::start(std::string_view name, const std::vector<double>& angles) {
+  const Skill& skill = skills_.get(name);
+  controller_.reset();
+  player_.start(skill, angles, request_);
+  playing_ = skill.name;
+  standing_ = name == kStandSkill;
+  skill_sets_head_ = sets_joints(skill, head_yaw_, head_pitch_);
+}
+
+void MotionManager::update(const MotionRequest& request, const BodyState& body, const GameInfo& game) {
+  // Before the first joint perceptors (or with a message missing joints) the angles read 0.
+  angles_.assign(model_.joints.size(), 0.0);
+  std::copy_n(body.joint_angles.begin(), std::min(body.joint_angles.size(), angles_.size()), angles_.begin());
+  const double dt = game.dt;
+
+  // The stand (playing or held) gives way to any skill at once; other skills play to their end.
+  const bool interruptible = standing_ || player_.current() == nullptr || player_.is_ready();
+  const bool wants_stand = request.kind == MotionRequest::Kind::Stand || request.skill == kStandSkill;
+  bool started = false;
+  if (interruptible) {
+    if (!wants_stand) {
+      started = true;
+      start(request.skill, angles_);
+    } else if (!standing_) {
+      started = true;
+      start(kStandSkill, angles_);
+    }
+  }
+  // A skill's first keyframe started with this cycle; its wait counts from the next one.
+  if (!started) player_.execute(dt, request_);
+
+  if (!skill_sets_head_) head(request, dt);
+
+  velocities_ = controller_.control(request_, angles_, dt);
+  odometry_ = Odometry{};  // no walk yet: standing and skills move the torso on the spot
+}
+
+void MotionManager::head(const MotionRequest& request, double dt) {
+  head_time_ = std::fmod(head_time_ + dt, scan_period_);
+  const double yaw = request.head_scan
+                         ? scan_amplitude_ * std::sin(2.0 * std::numbers::pi * head_time_ / scan_period_)
+                         : request.head_yaw;
+  for (const auto& [joint, target] :
+       {std::pair{head_yaw_, yaw}, std::pair{head_pitch_, request.head_pitch}}) {
+    if (joint == robot::RobotModel::npos) continue;
+    request_.target[joint] = target;
+    request_.scale[joint] = 1.0;
+    request_.active[joint] = true;
+  }
+}
+
+}  // namespace kicklab::agent

@@ -1,0 +1,1 @@
+kicklab_test(agent_motion DEPS kicklab_agent_motion kicklab_agent_core kicklab_server)
