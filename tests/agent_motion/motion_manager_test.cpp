@@ -157,3 +157,60 @@ TEST(MotionManager, HeldHeadAnglesAndZeroOdometry) {
 
 }  // namespace
 }  // namespace kicklab::agent
+
+namespace kicklab::agent {
+namespace {
+
+// Without the simulator: which skill plays when requests change (the angles do not matter here).
+TEST(MotionManager, ASkillIsNotCutShortButTheStandGivesWayAtOnce) {
+  Robot r(0);
+  r.skills.load_text(
+      "STARTSKILL a\nSTARTSTATE\nsettar lle3 10 end\nwait 0.1 end\nENDSTATE\nENDSKILL\n"
+      "STARTSKILL b\nSTARTSTATE\nsettar lle3 20 end\nwait 0.1 end\nENDSTATE\nENDSKILL\n",
+      "ab.skl");
+  MotionManager motion(r.model, r.params, r.skills);
+  BodyState body;
+  body.joint_angles.assign(r.model.joints.size(), 0.0);
+  GameInfo game;
+  MotionRequest stand, a, b;
+  a.kind = b.kind = MotionRequest::Kind::Skill;
+  a.skill = "a";
+  b.skill = "b";
+  motion.update(stand, body, game);
+  EXPECT_EQ(motion.playing(), "stand");
+  motion.update(stand, body, game);
+  motion.update(stand, body, game);
+  EXPECT_FALSE(motion.busy());   // the stand's 0.04 s are over: held
+  body.fall = FallState::Front;  // e.g. the behaviour's get-up
+  motion.update(a, body, game);
+  EXPECT_EQ(motion.playing(), "a");
+  EXPECT_TRUE(motion.busy());
+  // b and Stand are asked while a plays: a keeps its 0.1 s (5 cycles).
+  for (int i = 0; i < 4; ++i) {
+    motion.update(i % 2 == 0 ? b : stand, body, game);
+    EXPECT_EQ(motion.playing(), "a") << i;
+  }
+  motion.update(b, body, game);
+  EXPECT_EQ(motion.playing(), "a");
+  EXPECT_FALSE(motion.busy());
+  motion.update(b, body, game);
+  EXPECT_EQ(motion.playing(), "b");
+  EXPECT_NEAR(motion.joints().target[r.model.joint_by_effector("lle3")], 20.0 / kDegPerRad, 1e-12);
+  // A stand that is still playing gives way too.
+  for (int i = 0; i < 6; ++i) motion.update(stand, body, game);
+  EXPECT_EQ(motion.playing(), "stand");
+  motion.update(stand, body, game);
+  EXPECT_TRUE(motion.busy());
+  motion.update(a, body, game);
+  EXPECT_EQ(motion.playing(), "a");
+}
+
+TEST(MotionManager, MissingStandSkillIsAnErrorAtConstruction) {
+  const robot::RobotModel model = robot::load_nao(0);
+  const Parameters params = load_agent_parameters(0);
+  SkillLibrary empty(model, params);
+  EXPECT_THROW(MotionManager(model, params, empty), SkillError);
+}
+
+}  // namespace
+}  // namespace kicklab::agent

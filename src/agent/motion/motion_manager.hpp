@@ -2,7 +2,11 @@
 // The motion layer: turns a MotionRequest into this cycle's hinge velocities and reports the odometry.
 //   Stand: the "stand" skill once, then its targets held (the crouched posture walks start from);
 //   Skill: the named skill played to its end (a skill is not cut short by a new request, except that a
-//          fall detected while standing always wins: the behaviour asks for a get-up);
+//          fall detected while standing always wins: the behaviour asks for a get-up). So the stand,
+//          playing or held, gives way to any Skill request at once; any other skill finishes first, and
+//          a skill still asked for when it ends starts again (a get-up retried). Asking for the skill
+//          "stand" is asking for Stand. A skill starts from the measured angles with the PID state
+//          cleared; its first keyframe's wait counts from the next cycle.
 //   head: scanning (amplitude and period from "motion.head_scan.*" parameters) or held angles, unless
 //         the playing skill sets head targets itself.
 // Joint targets then go through the JointController (PID, joint_control.hpp).
@@ -29,7 +33,8 @@ class MotionManager {
   using Requires = agent::Requires<MotionRequest, BodyState, GameInfo>;
   using Provides = agent::Provides<JointRequest, Odometry>;
 
-  // `model` and `skills` must outlive the manager.
+  // `model` and `skills` must outlive the manager. Throws SkillError when `skills` has no "stand" and
+  // ParameterError for a missing or non-positive motion.head_scan parameter.
   MotionManager(const robot::RobotModel& model, const Parameters& params, const SkillLibrary& skills);
   void update(const MotionRequest& request, const BodyState& body, const GameInfo& game);
 
