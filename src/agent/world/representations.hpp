@@ -20,6 +20,12 @@
 
 namespace kicklab::agent {
 
+// The parsed perception, as the runtime hands it to the world model (a representation name only, for the
+// module order check: WorldModel::inputs()).
+struct PerceptionInput {
+  static constexpr std::string_view kName = "Perception";
+};
+
 // What the game state perceptor said (GS), plus the clocks.
 struct GameInfo {
   static constexpr std::string_view kName = "GameInfo";
@@ -114,6 +120,7 @@ struct BallEstimate {
   Eigen::Matrix4d covariance = Eigen::Matrix4d::Identity();
   double last_seen_time = -1.0;  // server time
   bool seen_now = false;         // seen in this cycle's vision
+  double decay_rate = 0.0;       // 1/s: rolling friction, v(t) = v(0) exp(-decay_rate t) (BallFilter's)
   // Where the filter expects the ball after `dt` more seconds of rolling (friction included).
   Eigen::Vector2d predict(double dt) const;
 };
@@ -124,6 +131,10 @@ struct PlayerEstimate {
   double last_seen_time = -1.0;   // server time (vision or a heard message)
   bool heard = false;             // the last update came from a message
   bool fallen = false;            // from its message, or seen lying (head low)
+  // What a teammate's last message said about the ball (team frame; none from vision or opponents).
+  bool ball_known = false;
+  Eigen::Vector2d ball = Eigen::Vector2d::Zero();
+  double ball_seen_time = -1.0;  // game time the speaker last saw it
 };
 
 struct Players {

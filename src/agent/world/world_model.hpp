@@ -8,10 +8,12 @@
 //   BallFilter        VisionFrame, SelfPose, GameInfo     -> BallEstimate   (Kalman, rolling friction)
 //   PlayerTracker     VisionFrame, SelfPose, GameInfo, Perception(hear) -> Players
 // Every number (noise models, particle count, thresholds) comes from Parameters ("world.*" keys of
-// data/agent/defaults.toml). Random choices use the generator seeded at construction.
+// data/agent/defaults/world.toml). Random choices use the generator seeded at construction.
+// Inputs the runtime fills before the first module: Perception and Odometry (inputs()).
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "agent/core/module.hpp"
@@ -47,6 +49,14 @@ class WorldModel {
 
   // The modules in the order they run, for checking and printing (core/module.hpp).
   static std::vector<ModuleInfo> modules();
+  // The representations the runtime provides: "Perception", "Odometry".
+  static std::vector<std::string_view> inputs();
+
+  // This cycle's say message for teammates (team_message.hpp): our pose, fall state and ball; empty
+  // before the number is known.
+  std::string team_message() const;
+  // The torso's height above the ground from the last vision frame (m).
+  double torso_height() const;
 
  private:
   struct Impl;

@@ -1,0 +1,84 @@
+#include "agent/world/body_estimator.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace kicklab::agent {
+
+namespace {
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+}
+
+BodyEstimatorParams BodyEstimatorParams::from(const Parameters& p) {
+  BodyEstimatorParams b;
+  b.gravity = p.get("world.body.gravity");
+  b.accel_gain = p.get("world.body.accel_gain");
+  b.accel_trust_band = p.get("world.body.accel_trust_band");
+  b.fallen_up_z = p.get("world.body.fallen_up_z");
+  b.upright_up_z = p.get("world.body.upright_up_z");
+  return b;
+}
+
+BodyEstimator::BodyEstimator(const robot::RobotModel& model, BodyEstimatorParams params)
+    : model_(model), params_(params) {}
+
+void BodyEstimator::update(const protocol::Perception& p, const GameInfo& game, BodyState& body) {
+  body.joint_angles.resize(model_.joints.size(), 0.0);
+  for (const protocol::JointPercept& j : p.joints) {
+    const std::size_t i = model_.joint_by_perceptor(j.name);
+    if (i != robot::RobotModel::npos) body.joint_angles[i] = j.angle_deg * kDegToRad;
+  }
+  if (p.gyro) body.gyro = p.gyro->value * kDegToRad;
+  if (p.accel) body.accel = p.accel->value;
+  // FRP is sent only while a foot touches: no item = no contact this cycle.
+  for (FootContact* f : {&body.left_foot, &body.right_foot, &body.left_toe, &body.right_toe}) *f = {};
+  for (const protocol::ForcePercept& f : p.forces) {
+    FootContact* c = f.name == "lf"    ? &body.left_foot
+                     : f.name == "rf"  ? &body.right_foot
+                     : f.name == "lf1" ? &body.left_toe
+                     : f.name == "rf1" ? &body.right_toe
+                                       : nullptr;
+    if (c == nullptr) continue;
+    c->touching = true;
+    c->center = f.center;
+    c->force = f.force;
+  }
+  update_up(p, game.dt, body);
+  update_fall(game.dt, body);
+}
+
+void BodyEstimator::update_up(const protocol::Perception& p, double dt, BodyState& body) {
+  const double a = body.accel.norm();
+  const bool accel_ok = p.accel && std::abs(a - params_.gravity) < params_.accel_trust_band && a > 0.0;
+  if (!has_up_) {
+    if (!accel_ok) return;  // keep +z until a trustworthy reading arrives
+    body.up = body.accel / a;
+    has_up_ = true;
+  } else {
+    // A direction fixed in the world turns by -omega x v in the body frame.
+    Eigen::Vector3d up = body.up - dt * body.gyro.cross(body.up);
+    if (accel_ok) up = (1.0 - params_.accel_gain) * up.normalized() + params_.accel_gain * (body.accel / a);
+    body.up = up.normalized();
+  }
+  body.tilt = Eigen::Quaterniond::FromTwoVectors(body.up, Eigen::Vector3d::UnitZ());
+}
+
+void BodyEstimator::update_fall(double dt, BodyState& body) const {
+  const Eigen::Vector3d& up = body.up;
+  FallState next = body.fall;
+  if (up.z() < params_.fallen_up_z) {
+    // Which torso axis points down: lying on the front, the forward axis (y) points down, so "up" has a
+    // negative y; on the left side, the right axis (x) points up.
+    if (std::abs(up.y()) >= std::abs(up.x())) {
+      next = up.y() < 0.0 ? FallState::Front : FallState::Back;
+    } else {
+      next = up.x() > 0.0 ? FallState::Left : FallState::Right;
+    }
+  } else if (up.z() > params_.upright_up_z) {
+    next = FallState::Upright;
+  }
+  body.fallen_for = (next == FallState::Upright || next != body.fall) ? 0.0 : body.fallen_for + dt;
+  body.fall = next;
+}
+
+}  // namespace kicklab::agent

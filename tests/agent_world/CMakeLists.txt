@@ -1,0 +1,1 @@
+kicklab_test(agent_world DEPS kicklab_tasks kicklab_agent_world kicklab_server kicklab_sim)
