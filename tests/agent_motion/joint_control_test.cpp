@@ -106,6 +106,31 @@ TEST(JointControl, ClampsToMaxSpeedAndZeroesInactiveJoints) {
               1e-9);
 }
 
+TEST(JointControl, IntegralIsBoundedByTheMaxSpeed) {
+  const robot::RobotModel model = robot::load_nao(0);
+  Parameters params = load_agent_parameters(0);
+  params.set("joint_control.kp", 0.0);
+  params.set("joint_control.ki", 10.0);
+  params.set("joint_control.kd", 0.0);
+  JointController controller(model, params);
+  const std::size_t lle3 = model.joint_by_effector("lle3");
+  JointRequest request;
+  request.resize(model.joints.size());
+  request.active[lle3] = true;
+  request.target[lle3] = 1.0;
+  const std::vector<double> angles(model.joints.size(), 0.0);
+  for (int i = 0; i < 100; ++i) controller.control(request, angles, 0.02);  // 2 rad s of error, unbounded
+  request.target[lle3] = -0.2;  // inside lle3's range [-25, 100] deg
+  const double max_speed = model.joints[lle3].max_speed;
+  // From the bound max_speed / ki, one cycle of -0.2 rad: 10 * (0.614 - 0.004) = 6.10, where a wound-up 2 rad
+  // s would still ask for the full 6.14.
+  EXPECT_NEAR(controller.control(request, angles, 0.02)[lle3], 10.0 * (max_speed / 10.0 - 0.004), 1e-9);
+  request.active[lle3] = false;
+  controller.control(request, angles, 0.02);  // inactive: the integral is cleared
+  request.active[lle3] = true;
+  EXPECT_NEAR(controller.control(request, angles, 0.02)[lle3], 10.0 * -0.004, 1e-9);
+}
+
 TEST(JointControl, PerJointGainsOverrideTheSharedOnes) {
   const robot::RobotModel model = robot::load_nao(0);
   Parameters params = load_agent_parameters(0);

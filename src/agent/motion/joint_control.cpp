@@ -52,6 +52,12 @@ const std::vector<double>& JointController::control(const JointRequest& request,
     double derivative = 0.0;
     if (dt > 0.0) {
       integral_[j] += e * dt;
+      // Anti-windup: the integral term alone never asks for more than the motor's speed, so a joint held
+      // off its target (a leg on the ground) does not store error that later drives it past the target.
+      if (ki_[j] > 0.0) {
+        const double limit = spec.max_speed / ki_[j];
+        integral_[j] = std::clamp(integral_[j], -limit, limit);
+      }
       if (has_previous_[j]) derivative = (e - previous_error_[j]) / dt;
     }
     previous_error_[j] = e;

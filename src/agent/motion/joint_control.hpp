@@ -3,7 +3,8 @@
 // (rcssserver3d.md 2.5: the value is ODE's motor target velocity, clamped to the joint's max speed).
 //   e = target - angle (rad);  v = scale * (kp * e + ki * sum(e * dt) + kd * (e - e_prev) / dt)
 // clamped to +-max_speed of the model's joint. The target is first clamped to the joint's range (a stop
-// cannot be passed, so the error is measured to the stop). Gains from Parameters: "joint_control.kp", ".ki",
+// cannot be passed, so the error is measured to the stop) and the integral to +-max_speed / ki. Gains from
+// Parameters: "joint_control.kp", ".ki",
 // ".kd" for every joint, overridden per joint by "joint_control.<effector>.kp" etc. when declared (e.g. the
 // head). UT Austin Villa's P = 0.15 per degree is kp = 8.6 per radian.
 #include <cstddef>
