@@ -62,6 +62,30 @@ TEST(VisionProcessor, FlagsLandWhereTheyAreInTheGroundFrame) {
   EXPECT_NEAR(wm.torso_height(), 0.385, 1e-9);
 }
 
+// A tilted torso (leaning 10 degrees forward and 6 sideways, as in a walk's sway): the accelerometer's
+// up vector levels the vision, so flags and the torso height come out right.
+TEST(VisionProcessor, TiltedTorsoIsLevelled) {
+  SyntheticWorld w;
+  const agent::FieldModel field = agent::load_default_field_model();
+  agent::WorldModel wm(w.model(), world_parameters(), field, "kicklab", 1);
+  const SyntheticPose pose{3.0, -1.0, 2.8, -0.5, -10.0 * kPi / 180.0, 6.0 * kPi / 180.0};
+  for (int i = 0; i < 3; ++i) wm.update(w.perceive(pose, 0.02 * (i + 1)), {});
+  ASSERT_GE(wm.vision().landmarks.size(), 2u);
+  agent::SelfPose truth;
+  truth.position = {pose.x, pose.y};
+  truth.heading = pose.heading;
+  double worst = 0.0;
+  for (const agent::SeenLandmark& l : wm.vision().landmarks) {
+    worst = std::max(worst, (truth.to_team(l.ground.head<2>()) - l.field.head<2>()).norm());
+    EXPECT_NEAR(l.ground.z(), l.field.z(), 1e-6) << l.name;
+  }
+  // The level frame keeps the torso's projected heading exactly (a minimal rotation from "up" to +z would
+  // turn it by ~pitch * roll / 2: 0.19 m at these distances).
+  EXPECT_LT(worst, 1e-6);
+  for (int i = 0; i < 30; ++i) wm.update(w.perceive(pose, 0.02 * (i + 4), i % 3 == 0), {});
+  EXPECT_NEAR((wm.self().position - truth.position).norm(), 0.0, 0.05);
+}
+
 TEST(Localizer, TwoFlagsGiveTheExactPose) {
   SyntheticWorld w;
   const agent::FieldModel field = agent::load_default_field_model();

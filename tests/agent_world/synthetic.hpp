@@ -4,6 +4,7 @@
 // own vision code (sim/vision.hpp, noise off unless asked), so the tests check the agent's geometry against
 // the server's.
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -21,6 +22,7 @@ namespace kicklab::agent_test {
 struct SyntheticPose {
   double x = 0.0, y = 0.0, heading = 0.0;  // team frame (left team: the field frame), rad
   double head_yaw = 0.0;                    // hj1, rad
+  double pitch = 0.0, roll = 0.0;           // torso tilt about its x (right) and y (forward) axes, rad
 };
 
 class SyntheticWorld {
@@ -37,10 +39,24 @@ class SyntheticWorld {
     std::vector<double> q(model_.joints.size(), 0.0);
     q[model_.joint_by_perceptor("hj1")] = pose.head_yaw;
     const robot::BodyPoses poses = robot::forward_kinematics(model_, q);
-    const double z = -robot::lowest_collider_z(model_, poses);
-    const Eigen::Isometry3d torso = Eigen::Translation3d(pose.x, pose.y, z) *
-                                    Eigen::AngleAxisd(pose.heading - std::numbers::pi / 2.0, Eigen::Vector3d::UnitZ());
+    const Eigen::Matrix3d r = rotation(pose);
+    // Standing on the lower sole centre (the point the agent measures its height from).
+    double lowest = 0.0;
+    for (const char* foot : {"lfoot", "rfoot"}) {
+      const std::size_t b = model_.body_by_name(foot);
+      const double half = model_.bodies[b].shape.box_size.z() / 2.0;
+      lowest = std::min(lowest, (r * (poses[b] * Eigen::Vector3d(0.0, 0.0, -half))).z());
+    }
+    const Eigen::Isometry3d torso = Eigen::Translation3d(pose.x, pose.y, -lowest) * Eigen::Isometry3d(r);
     return torso * poses[model_.camera_body];
+  }
+
+  // The torso's world rotation: heading, then pitch about its right axis and roll about its forward axis.
+  static Eigen::Matrix3d rotation(const SyntheticPose& pose) {
+    return (Eigen::AngleAxisd(pose.heading - std::numbers::pi / 2.0, Eigen::Vector3d::UnitZ()) *
+            Eigen::AngleAxisd(pose.pitch, Eigen::Vector3d::UnitX()) *
+            Eigen::AngleAxisd(pose.roll, Eigen::Vector3d::UnitY()))
+        .toRotationMatrix();
   }
 
   // One perception at server time `time`, with vision when `see`, the ball at `ball` (field frame).
@@ -58,7 +74,7 @@ class SyntheticWorld {
     gs.game_time = time;
     p.game_state = gs;
     p.gyro = protocol::VectorPercept{"torso", Eigen::Vector3d::Zero()};
-    p.accel = protocol::VectorPercept{"torso", Eigen::Vector3d(0.0, 0.0, 9.81)};
+    p.accel = protocol::VectorPercept{"torso", rotation(pose).transpose() * Eigen::Vector3d(0.0, 0.0, 9.81)};
     for (const robot::JointSpec& j : model_.joints) {
       const double a = j.perceptor == "hj1" ? pose.head_yaw * 180.0 / std::numbers::pi : 0.0;
       p.joints.push_back({j.perceptor, a});

@@ -9,6 +9,28 @@ namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 }
 
+Eigen::Quaterniond level_rotation(const Eigen::Vector3d& up_in) {
+  // The level frame's axes in the torso frame: z = up, y = the forward axis projected on the ground (the
+  // ground frame's definition; a minimal rotation would turn the heading by about pitch * roll / 2), x = y
+  // x z. Lying on the front or back the forward axis is vertical: then the right axis is projected.
+  const Eigen::Vector3d up = up_in.normalized();
+  Eigen::Vector3d y = Eigen::Vector3d::UnitY() - up.y() * up;
+  Eigen::Vector3d x;
+  constexpr double kDegenerate = 1e-6;
+  if (y.squaredNorm() > kDegenerate) {
+    y.normalize();
+    x = y.cross(up);
+  } else {
+    x = (Eigen::Vector3d::UnitX() - up.x() * up).normalized();
+    y = up.cross(x);
+  }
+  Eigen::Matrix3d m;
+  m.row(0) = x.transpose();
+  m.row(1) = y.transpose();
+  m.row(2) = up.transpose();
+  return Eigen::Quaterniond(m);
+}
+
 BodyEstimatorParams BodyEstimatorParams::from(const Parameters& p) {
   BodyEstimatorParams b;
   b.gravity = p.get("world.body.gravity");
@@ -60,7 +82,7 @@ void BodyEstimator::update_up(const protocol::Perception& p, double dt, BodyStat
     if (accel_ok) up = (1.0 - params_.accel_gain) * up.normalized() + params_.accel_gain * (body.accel / a);
     body.up = up.normalized();
   }
-  body.tilt = Eigen::Quaterniond::FromTwoVectors(body.up, Eigen::Vector3d::UnitZ());
+  body.tilt = level_rotation(body.up);
 }
 
 void BodyEstimator::update_fall(double dt, BodyState& body) const {

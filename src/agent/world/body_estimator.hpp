@@ -22,6 +22,10 @@ struct BodyEstimatorParams {
   static BodyEstimatorParams from(const Parameters& p);
 };
 
+// The rotation taking torso-frame vectors into the level frame (z = `up`, y = the torso's forward axis
+// projected on the ground).
+Eigen::Quaterniond level_rotation(const Eigen::Vector3d& up);
+
 class BodyEstimator {
  public:
   static constexpr std::string_view kName = "BodyEstimator";
