@@ -5,8 +5,9 @@
 // kicklab's server (match/ wraps it as a server::InProcessAgent), with identical behaviour.
 //
 // Each cycle: parse -> WorldModel::update (with last cycle's odometry) -> behaviour -> MotionManager ->
-// hinge velocities; plus (init ...) on the first perception, (beam ...) when the behaviour asks and the play
-// mode allows, (say ...) and (syn). The module order is checked at construction (core/module.hpp).
+// hinge velocities of every joint (every cycle: a lost message in real-time mode then costs one cycle, not a
+// joint left running); plus (init ...) on the first perception, (beam ...) when the behaviour asks and the
+// play mode allows, (say ...) and (syn). The module order is checked at construction (core/module.hpp).
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -21,6 +22,7 @@ namespace kicklab::agent {
 
 class WorldModel;
 class MotionManager;
+class BasicPlayer;
 
 struct AgentConfig {
   std::string team = "kicklab";
@@ -34,7 +36,9 @@ struct AgentConfig {
 
 class Agent {
  public:
-  explicit Agent(AgentConfig config);  // throws on a bad parameter, skill or data file (naming it)
+  // Throws on a bad configuration (team name, unum, type), parameter, skill or data file (naming it), and
+  // ModuleOrderError when the pipeline's modules do not fit together.
+  explicit Agent(AgentConfig config);
   ~Agent();
   Agent(const Agent&) = delete;
   Agent& operator=(const Agent&) = delete;
@@ -48,10 +52,15 @@ class Agent {
   const WorldModel& world() const;
   const MotionManager& motion() const;
   const Parameters& parameters() const;
+  const BasicPlayer& behavior() const;
   const AgentConfig& config() const { return config_; }
   std::uint64_t cycles() const { return cycles_; }
   std::uint64_t faults() const { return faults_; }
-  std::uint64_t lost_cycles() const { return lost_cycles_; }  // perceptions more than 0.02 s apart
+  // Server cycles without a perception for us: the sum over consecutive perceptions of (gap / 0.02 s) - 1
+  // (real-time mode when the agent or the network was slow; 0 in sync mode).
+  std::uint64_t lost_cycles() const { return lost_cycles_; }
+  // The pipeline as text (core/module.hpp describe_modules), for `kicklab agent --print-modules`.
+  std::string describe_modules() const;
 
  private:
   struct Impl;

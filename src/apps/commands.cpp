@@ -9,6 +9,7 @@ void register_player_command(CLI::App& app);  // cmd_player.cpp
 void register_replay_command(CLI::App& app);  // cmd_replay.cpp
 void register_view_command(CLI::App& app);    // cmd_view.cpp
 void register_snapshot_command(CLI::App& app);  // cmd_snapshot.cpp
+void register_agent_command(CLI::App& app);     // cmd_agent.cpp
 
 void register_commands(CLI::App& app) {
   register_server_command(app);
@@ -18,6 +19,7 @@ void register_commands(CLI::App& app) {
   register_replay_command(app);
   register_view_command(app);
   register_snapshot_command(app);
+  register_agent_command(app);
 }
 
 }  // namespace kicklab::apps

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "agent/agent.hpp"
 #include "referee/rules.hpp"
 #include "referee/team_composition.hpp"
 #include "robot/toml_reader.hpp"
@@ -55,7 +56,9 @@ TeamFormation load_team(std::string_view strategy, const std::filesystem::path& 
     throw TeamError(fmt::format("unknown team strategy '{}' (known: {}; files in {})", strategy,
                                 known.empty() ? "none" : join(known), teams_dir(data_dir).string()));
   }
-  return load_team_file(teams_dir(data_dir) / (std::string(strategy) + ".toml"));
+  TeamFormation team = load_team_file(teams_dir(data_dir) / (std::string(strategy) + ".toml"));
+  team.data_dir = data_dir;
+  return team;
 }
 
 TeamFormation load_team_file(const std::filesystem::path& file) {
@@ -70,8 +73,10 @@ TeamFormation load_team_file(const std::filesystem::path& file) {
       team.behaviour = server::ScriptedAgentConfig::Behaviour::Stand;
     } else if (behaviour == "wiggle") {
       team.behaviour = server::ScriptedAgentConfig::Behaviour::Wiggle;
+    } else if (behaviour == "agent") {
+      team.agent = true;
     } else {
-      r.fail("behaviour", fmt::format("'{}' is not stand or wiggle", behaviour));
+      r.fail("behaviour", fmt::format("'{}' is not stand, wiggle or agent", behaviour));
     }
     if (!r.has("player")) r.fail("player", "missing: 11 [[player]] tables");
     const referee::RefereeRules limits;
@@ -114,12 +119,23 @@ TeamFormation load_team_file(const std::filesystem::path& file) {
 BuiltinPlayerConfig player_config(const TeamFormation& team, int unum, std::string team_name) {
   BuiltinPlayerConfig c;
   c.behaviour = team.behaviour;
+  c.agent = team.agent;
+  c.data_dir = team.data_dir;
   c.team = std::move(team_name);
   c.slot = team.slot(unum);
   return c;
 }
 
 BuiltinPlayer::BuiltinPlayer(const BuiltinPlayerConfig& config) {
+  if (config.agent) {
+    agent::AgentConfig a;
+    a.team = config.team;
+    a.unum = config.slot.unum;
+    a.robot_type = config.slot.robot_type;
+    a.data_dir = config.data_dir;
+    a.seed = static_cast<std::uint64_t>(config.slot.unum);  // distinct per player, the same every game
+    agent_ = std::make_unique<agent::Agent>(std::move(a));
+  }
   server::ScriptedAgentConfig s;
   s.behaviour = config.behaviour;
   s.robot_type = config.slot.robot_type;
@@ -131,9 +147,12 @@ BuiltinPlayer::BuiltinPlayer(const BuiltinPlayerConfig& config) {
   scripted_ = server::with_effectors(std::move(s));
 }
 
-std::string BuiltinPlayer::connect() { return server::scripted_scene(scripted_); }
+BuiltinPlayer::~BuiltinPlayer() = default;
+
+std::string BuiltinPlayer::connect() { return agent_ ? agent_->connect() : server::scripted_scene(scripted_); }
 
 std::string BuiltinPlayer::act(std::string_view perception) {
+  if (agent_) return agent_->act(perception);
   const std::size_t i = perceptions_++;
   if (i == 0) return server::scripted_reply(scripted_, 0);  // init
   const std::string_view mode = perceived_play_mode(perception);

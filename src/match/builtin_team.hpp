@@ -1,8 +1,10 @@
 #pragma once
-// kicklab's built-in teams: named strategies of kicklab's own agent. Until the agent issues add real play,
-// a strategy is a formation and a joint behaviour from data/teams/<strategy>.toml:
-//   stand:  each player beams to its spot, then holds every joint at 0 rad/s;
-//   wiggle: the same spots, every joint driven with the scripted sine (server/scripted_agent.hpp).
+// kicklab's built-in teams: named strategies from data/teams/<strategy>.toml, a formation and a behaviour:
+//   stand:   each player beams to its spot, then holds every joint at 0 rad/s;
+//   wiggle:  the same spots, every joint driven with the scripted sine (server/scripted_agent.hpp);
+//   agent:   kicklab's own agent (agent/agent.hpp) plays each slot with its robot type: world model, stand,
+//            head scan, get-up; it beams to data/agent/formation.toml's spots (the team file must list
+//            the same ones; a test keeps data/teams/kicklab.toml equal to it).
 // A player is an InProcessAgent: it speaks only the agent protocol, so the same object plays in-process
 // (play_match) and over TCP (`kicklab player`).
 #include <cstddef>
@@ -12,8 +14,15 @@
 #include <string_view>
 #include <vector>
 
+#include <cstdint>
+#include <memory>
+
 #include "server/inprocess_agent.hpp"
 #include "server/scripted_agent.hpp"
+
+namespace kicklab::agent {
+class Agent;
+}
 
 namespace kicklab::match {
 
@@ -29,6 +38,8 @@ struct PlayerSlot {
 struct TeamFormation {
   std::string strategy;  // the file's stem
   server::ScriptedAgentConfig::Behaviour behaviour = server::ScriptedAgentConfig::Behaviour::Stand;
+  bool agent = false;                      // behaviour "agent": kicklab's agent plays (behaviour unused)
+  std::filesystem::path data_dir;          // the data folder the file came from (the agent's data)
   std::vector<PlayerSlot> players;         // in unum order, 1..11
   const PlayerSlot& slot(int unum) const;  // throws TeamError for an unum not in the file
 };
@@ -51,6 +62,8 @@ TeamFormation load_team_file(const std::filesystem::path& file);
 
 struct BuiltinPlayerConfig {
   server::ScriptedAgentConfig::Behaviour behaviour = server::ScriptedAgentConfig::Behaviour::Stand;
+  bool agent = false;  // kicklab's agent instead of the scripted behaviour
+  std::filesystem::path data_dir;
   std::string team;  // team name sent in init
   PlayerSlot slot;
 };
@@ -63,11 +76,13 @@ BuiltinPlayerConfig player_config(const TeamFormation& team, int unum, std::stri
 // team does for the next kick-off.
 class BuiltinPlayer : public server::InProcessAgent {
  public:
-  explicit BuiltinPlayer(const BuiltinPlayerConfig& config);
+  explicit BuiltinPlayer(const BuiltinPlayerConfig& config);  // throws on the agent's bad data files
+  ~BuiltinPlayer() override;
   std::string connect() override;
   std::string act(std::string_view perception) override;
 
  private:
+  std::unique_ptr<agent::Agent> agent_;  // the "agent" behaviour; the scripted messages otherwise
   server::ScriptedAgentConfig scripted_;
   std::size_t perceptions_ = 0;
   std::string last_mode_;

@@ -1,0 +1,110 @@
+// The same agent in-process and over TCP (issue 5: "identical behaviour"): with the same seeds, kicklab's
+// server in sync mode over loopback gives the agent the same perceptions, so it sends the same action
+// strings and the robot ends in the same pose, bit for bit. Also the TCP client's failure to connect.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "agent/tcp_client.hpp"
+#include "field_harness.hpp"
+#include "server/server.hpp"
+
+using namespace kicklab;
+using namespace kicklab::agent_test;
+
+namespace {
+
+agent::AgentConfig config() {
+  agent::AgentConfig c;
+  c.team = "Twin";
+  c.unum = 6;
+  c.robot_type = 1;
+  c.seed = 21;
+  return c;
+}
+
+constexpr std::uint64_t kSimSeed = 5;
+constexpr std::uint64_t kCycles = 200;  // 4 s: connect, init, beam, stand
+
+}  // namespace
+
+TEST(AgentOverTcp, BehavesExactlyAsInProcess) {
+  // In-process.
+  AgentOnField f(config(), kSimSeed);
+  for (std::uint64_t i = 0; i < kCycles; ++i) f.sim().cycle();
+  const Eigen::Isometry3d inprocess_pose = f.torso();
+  const std::vector<std::string> inprocess_replies = f.player().replies;
+  ASSERT_GT(inprocess_replies.size(), kCycles - 5);
+
+  // Over TCP: kicklab's server in sync mode on a free loopback port, the agent in another thread.
+  server::ServerOptions o;
+  o.sync = true;
+  o.agent_port = 0;
+  o.monitor_port = 0;
+  o.simulation = field_options(kSimSeed);
+  o.handshake_timeout = std::chrono::milliseconds(10000);  // a loaded machine must not change the run
+  o.sync_skip_timeout = std::chrono::milliseconds(30000);
+  o.sync_drop_timeout = std::chrono::milliseconds(60000);
+  server::Server server(o);
+  agent::Agent tcp_agent(config());
+  std::vector<std::string> tcp_replies;
+  std::atomic<bool> stop{false};
+  agent::ClientReport report;
+  agent::ClientOptions co;
+  co.on_cycle = [&](std::string_view, std::string_view reply) { tcp_replies.emplace_back(reply); };
+  std::thread client([&] { report = agent::run_tcp_agent(tcp_agent, "127.0.0.1", server.agent_port(), co, &stop); });
+  const auto stats = server.run(server::RunLimits{kCycles, 120.0, {}});
+  EXPECT_EQ(stats.cycles, kCycles);
+  const auto agents = server.simulation().agents();
+  ASSERT_EQ(agents.size(), 1u);
+  ASSERT_TRUE(agents[0].robot);
+  const Eigen::Isometry3d tcp_pose = server.simulation().world().torso_pose(*agents[0].robot);
+  stop = true;
+  client.join();
+  EXPECT_EQ(report.end, "stopped");
+  EXPECT_EQ(report.skipped, 0u);  // sync mode: nothing ever queues
+
+  ASSERT_EQ(tcp_replies.size(), inprocess_replies.size());
+  for (std::size_t i = 0; i < tcp_replies.size(); ++i) {
+    ASSERT_EQ(tcp_replies[i], inprocess_replies[i]) << "reply " << i;
+  }
+  EXPECT_TRUE(tcp_pose.matrix() == inprocess_pose.matrix()) << tcp_pose.matrix() << "\nvs\n"
+                                                           << inprocess_pose.matrix();
+  EXPECT_EQ(tcp_agent.cycles(), f.agent().cycles());
+  EXPECT_EQ(tcp_agent.lost_cycles(), 0u);
+}
+
+TEST(AgentOverTcp, ACloseByTheServerEndsTheRun) {
+  server::ServerOptions o;
+  o.sync = true;
+  o.agent_port = 0;
+  o.monitor_port = 0;
+  o.simulation = field_options(1, false);
+  auto server = std::make_unique<server::Server>(o);
+  agent::Agent a(config());
+  agent::ClientReport report;
+  std::thread client([&] { report = agent::run_tcp_agent(a, "127.0.0.1", server->agent_port()); });
+  server->run(server::RunLimits{50, 60.0, {}});
+  server.reset();  // closes every socket
+  client.join();
+  EXPECT_EQ(report.end, "server closed the connection");
+  EXPECT_GT(report.perceptions, 40u);
+}
+
+TEST(AgentOverTcp, AFailedConnectionNamesHostAndPort) {
+  agent::Agent a(config());
+  // A port nobody listens on: bind one, note it, close it.
+  std::uint16_t port = 0;
+  {
+    asio::io_context io;
+    asio::ip::tcp::acceptor acceptor(io, asio::ip::tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+    port = acceptor.local_endpoint().port();
+  }
+  try {
+    agent::run_tcp_agent(a, "127.0.0.1", port);
+    FAIL() << "connected to a closed port";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("127.0.0.1:" + std::to_string(port)), std::string::npos) << e.what();
+  }
+}
