@@ -16,6 +16,7 @@
 #include "agent/world/field_model.hpp"
 #include "agent/world/world_model.hpp"
 #include "protocol/perception.hpp"
+#include "robot/kinematics.hpp"
 #include "robot/model.hpp"
 #include "server/scripted_agent.hpp"
 #include "server/simulation.hpp"
@@ -186,6 +187,11 @@ LocalizationRunResult run_localization(const LocalizationRunConfig& config) {
   const auto info = sim.agent(id);
   if (!info || !info->robot) throw std::runtime_error("localization run: the agent got no robot");
   const sim::RobotId robot = *info->robot;
+  // The torso's height standing straight on the soles (robot type dependent), so each move puts the robot
+  // on the ground rather than into it or above it.
+  const robot::RobotModel model = robot::load_nao(config.robot_type, config.data_dir);
+  const double standing_height =
+      -robot::lowest_collider_z(model, robot::forward_kinematics(model, std::vector<double>(model.joints.size(), 0.0)));
   sim.receive_trainer("(playMode PlayOn)");
 
   std::mt19937_64 rng(config.seed);
@@ -202,7 +208,7 @@ LocalizationRunResult run_localization(const LocalizationRunConfig& config) {
   const long first = cycle_of(sim.server_time());
   for (long k = 0; k < total; ++k) {
     const Pose2 pose = path.pose(config.speed * kCycle * static_cast<double>(k));
-    const double z = sim.world().torso_pose(robot).translation().z();
+    const double z = standing_height;
     // Applied at the start of the next cycle; the perception built at its end shows it.
     sim.receive_trainer(fmt::format("(agent (unum 1)(team Left)(move {} {} {} {}))", pose.position.x(),
                                     pose.position.y(), z, pose.heading * kRadToDeg - 90.0));

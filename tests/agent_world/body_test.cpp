@@ -42,7 +42,8 @@ TEST(BodyEstimator, FallDetectedForEachSide) {
   EXPECT_GT(lying.fallen_for, 1.0);
 }
 
-// A single spike (a teleport: 29.42 on z right after init) does not tip the estimate.
+// Single spikes (a teleport: 29.42 on z right after init; minus gravity right after a beam) do not tip the
+// estimate.
 TEST(BodyEstimator, AccelerometerSpikeIgnored) {
   const robot::RobotModel model = robot::load_nao(0);
   agent::BodyEstimator est(model, agent::BodyEstimatorParams::from(world_parameters()));
@@ -54,6 +55,10 @@ TEST(BodyEstimator, AccelerometerSpikeIgnored) {
   p.accel->value = {25.0, 0.0, 29.42};
   est.update(p, game, body);
   EXPECT_GT(body.up.z(), 0.999);
+  p.accel->value = {0.02, 0.01, -10.59};
+  est.update(p, game, body);
+  EXPECT_GT(body.up.z(), 0.999);
+  EXPECT_EQ(body.fall, agent::FallState::Upright);
 }
 
 TEST(BodyEstimator, GyroTurnsUpBetweenAccelerometerCorrections) {

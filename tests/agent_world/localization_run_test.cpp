@@ -50,5 +50,20 @@ TEST(LocalizationRun, BiasedOdometryStillMeetsTheFigures) {
   EXPECT_LT(r.ball_median, 0.1);
 }
 
+// The head's kinematics differ per type (longer legs: a higher camera); each type localizes as well.
+TEST(LocalizationRun, EveryRobotType) {
+  for (int type = 1; type <= 4; ++type) {
+    tasks::LocalizationRunConfig c;
+    c.robot_type = type;
+    c.seconds = 12.0;
+    c.speed = 0.6;
+    c.seed = 10 + static_cast<std::uint64_t>(type);
+    const tasks::LocalizationRunResult r = run(c);
+    EXPECT_LT(r.position_median, 0.1) << "type " << type;
+    EXPECT_LT(r.position_p95, 0.3) << "type " << type;
+    EXPECT_LT(r.ball_median, 0.1) << "type " << type;
+  }
+}
+
 }  // namespace
 }  // namespace kicklab::agent_test

@@ -69,7 +69,7 @@ TEST(VisionProcessor, TiltedTorsoIsLevelled) {
   const agent::FieldModel field = agent::load_default_field_model();
   agent::WorldModel wm(w.model(), world_parameters(), field, "kicklab", 1);
   const SyntheticPose pose{3.0, -1.0, 2.8, -0.5, -10.0 * kPi / 180.0, 6.0 * kPi / 180.0};
-  for (int i = 0; i < 3; ++i) wm.update(w.perceive(pose, 0.02 * (i + 1)), {});
+  for (int i = 0; i < 200; ++i) wm.update(w.perceive(pose, 0.02 * (i + 1)), {});  // the up filter settles
   ASSERT_GE(wm.vision().landmarks.size(), 2u);
   agent::SelfPose truth;
   truth.position = {pose.x, pose.y};
@@ -82,8 +82,7 @@ TEST(VisionProcessor, TiltedTorsoIsLevelled) {
   // The level frame keeps the torso's projected heading exactly (a minimal rotation from "up" to +z would
   // turn it by ~pitch * roll / 2: 0.19 m at these distances).
   EXPECT_LT(worst, 1e-6);
-  for (int i = 0; i < 30; ++i) wm.update(w.perceive(pose, 0.02 * (i + 4), i % 3 == 0), {});
-  EXPECT_NEAR((wm.self().position - truth.position).norm(), 0.0, 0.05);
+  EXPECT_NEAR((wm.self().position - truth.position).norm(), 0.0, 0.01);
 }
 
 TEST(Localizer, TwoFlagsGiveTheExactPose) {
@@ -114,6 +113,27 @@ TEST(Localizer, KidnappedRobotConvergesToTheExactPose) {
   EXPECT_NEAR(std::remainder(wm.self().heading - pose.heading, 2 * kPi), 0.0, 0.005);
   EXPECT_TRUE(wm.self().localized);
   EXPECT_LT(wm.self().spread, 0.3);
+}
+
+// Localized at one place, then carried 8 m away without odometry (a trainer move, a referee's
+// repositioning): the poor fit reseeds particles from landmark pairs and the estimate follows.
+TEST(Localizer, RecoversFromAKidnap) {
+  SyntheticWorld w;
+  const agent::FieldModel field = agent::load_default_field_model();
+  agent::WorldModel wm(w.model(), world_parameters(), field, "kicklab", 11);
+  const SyntheticPose a{-5.0, 0.0, 0.0, 0.0}, b{2.0, -4.0, 2.0, 0.0};
+  wm.on_beam(a.x, a.y, 0.0);
+  int i = 0;
+  for (; i < 30; ++i) wm.update(w.perceive(a, 0.02 * (i + 1), i % 3 == 0), {});
+  ASSERT_NEAR((wm.self().position - Eigen::Vector2d(a.x, a.y)).norm(), 0.0, 0.01);
+  for (; i < 90; ++i) {
+    SyntheticPose p = b;
+    p.head_yaw = 1.5 * std::sin(2 * kPi * i * 0.02 / 2.0);
+    wm.update(w.perceive(p, 0.02 * (i + 1), i % 3 == 0), {});
+  }
+  EXPECT_NEAR((wm.self().position - Eigen::Vector2d(b.x, b.y)).norm(), 0.0, 0.02);
+  EXPECT_NEAR(std::remainder(wm.self().heading - b.heading, 2 * kPi), 0.0, 0.01);
+  EXPECT_TRUE(wm.self().localized);
 }
 
 // Field lines alone: the seen end points lie on field lines at the true pose (cost ~0) and not at a pose

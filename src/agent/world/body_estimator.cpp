@@ -36,6 +36,9 @@ BodyEstimatorParams BodyEstimatorParams::from(const Parameters& p) {
   b.gravity = p.get("world.body.gravity");
   b.accel_gain = p.get("world.body.accel_gain");
   b.accel_trust_band = p.get("world.body.accel_trust_band");
+  b.gyro_max_rate = p.get("world.body.gyro_max_rate");
+  b.accel_outlier_angle = p.get("world.body.accel_outlier_angle");
+  b.accel_outlier_cycles = static_cast<int>(p.get("world.body.accel_outlier_cycles"));
   b.fallen_up_z = p.get("world.body.fallen_up_z");
   b.upright_up_z = p.get("world.body.upright_up_z");
   return b;
@@ -70,18 +73,32 @@ void BodyEstimator::update(const protocol::Perception& p, const GameInfo& game, 
 }
 
 void BodyEstimator::update_up(const protocol::Perception& p, double dt, BodyState& body) {
+  // The estimate starts upright (BodyState's default: a robot is built and beamed upright) rather than at
+  // the first reading that looks like gravity: the reading right after a beam is often minus gravity
+  // (rcssserver3d's free-fall artefact), which would start it upside down.
+  Eigen::Vector3d up = body.up;
+  // A direction fixed in the world turns by -omega x v in the body frame. A rate beyond any real motion is
+  // a teleport's artefact (trainer moves and beams), not a turn.
+  if (body.gyro.norm() < params_.gyro_max_rate) up = (up - dt * body.gyro.cross(up)).normalized();
   const double a = body.accel.norm();
-  const bool accel_ok = p.accel && std::abs(a - params_.gravity) < params_.accel_trust_band && a > 0.0;
-  if (!has_up_) {
-    if (!accel_ok) return;  // keep +z until a trustworthy reading arrives
-    body.up = body.accel / a;
-    has_up_ = true;
-  } else {
-    // A direction fixed in the world turns by -omega x v in the body frame.
-    Eigen::Vector3d up = body.up - dt * body.gyro.cross(body.up);
-    if (accel_ok) up = (1.0 - params_.accel_gain) * up.normalized() + params_.accel_gain * (body.accel / a);
-    body.up = up.normalized();
+  if (p.accel && a > 0.0 && std::abs(a - params_.gravity) < params_.accel_trust_band) {
+    // Turn towards the accelerometer's direction by a fraction of the angle between them.
+    // A reading far from the estimate is a spike unless it persists (then the robot was put down in
+    // another attitude, e.g. by the trainer, and the estimate jumps to it).
+    const Eigen::Vector3d target = body.accel / a;
+    Eigen::Vector3d axis = up.cross(target);
+    const double angle = std::atan2(axis.norm(), up.dot(target));
+    if (angle > params_.accel_outlier_angle) {
+      if (++outliers_ >= params_.accel_outlier_cycles) {
+        up = target;
+        outliers_ = 0;
+      }
+    } else {
+      outliers_ = 0;
+      if (axis.norm() > 1e-12) up = Eigen::AngleAxisd(params_.accel_gain * angle, axis.normalized()) * up;
+    }
   }
+  body.up = up.normalized();
   body.tilt = level_rotation(body.up);
 }
 

@@ -3,6 +3,7 @@
 // direction from a complementary filter (gyro integration corrected towards the accelerometer's direction
 // while its magnitude is close to gravity, i.e. while the torso is not being shaken) and the fall state
 // from it (which side of the torso faces the ground).
+#include <Eigen/Geometry>
 #include <string_view>
 
 #include "agent/core/module.hpp"
@@ -17,6 +18,9 @@ struct BodyEstimatorParams {
   double gravity = 9.81;
   double accel_gain = 0.1;        // weight of the accelerometer's direction per cycle
   double accel_trust_band = 3.0;  // m/s^2: the accelerometer is used while | |a| - g | is below this
+  double accel_outlier_angle = 0.8;  // rad: readings further from the estimate are spikes...
+  int accel_outlier_cycles = 5;       // ...unless this many come in a row (then the estimate jumps)
+  double gyro_max_rate = 20.0;    // rad/s: faster readings are teleport artefacts and are not integrated
   double fallen_up_z = 0.5;       // up.z below this = lying (torso tilted more than ~60 degrees)
   double upright_up_z = 0.75;     // up.z above this = upright again (hysteresis)
   static BodyEstimatorParams from(const Parameters& p);
@@ -41,7 +45,7 @@ class BodyEstimator {
 
   const robot::RobotModel& model_;
   BodyEstimatorParams params_;
-  bool has_up_ = false;
+  int outliers_ = 0;  // accelerometer readings in a row far from the estimate
 };
 
 }  // namespace kicklab::agent

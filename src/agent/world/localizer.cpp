@@ -318,9 +318,17 @@ void Localizer::update(const GameInfo& game, const VisionFrame& vision, const Od
         best_cost = other_cost;
       }
     }
-    const double rms = std::sqrt(best_cost / static_cast<double>(obs.size()));
+    // Landmarks and line points are judged apart: twenty line points that fit a wrong, symmetric pose
+    // would otherwise hide the few landmarks that do not.
+    std::vector<LocalizerObservation> marks, points;
+    for (const LocalizerObservation& o : obs) (o.landmark ? marks : points).push_back(o);
+    auto rms = [&](const std::vector<LocalizerObservation>& part) {
+      if (part.empty()) return 0.0;
+      return std::sqrt(cost(best.position, best.heading, part) / static_cast<double>(part.size()));
+    };
+    const bool poor = rms(marks) > params_.poor_fit || rms(points) > params_.poor_fit;
     const int n = static_cast<int>(particles_.size());
-    if (rms > params_.poor_fit) {
+    if (poor) {
       reseed(obs, static_cast<int>(std::ceil(params_.reseed_fraction * n)));
     } else {
       // A good fit goes back into the cloud, so the filter follows the refined estimate.
