@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "agent/agent.hpp"
 #include "agent/core/parameters.hpp"
 #include "agent/world/field_model.hpp"
 #include "agent/world/world_model.hpp"
@@ -157,6 +158,33 @@ class LocalizationAgent : public server::InProcessAgent {
   std::size_t perceptions_ = 0;
 };
 
+// kicklab's full agent, with what its world model says recorded at each vision frame.
+class FullAgent : public server::InProcessAgent {
+ public:
+  FullAgent(const LocalizationRunConfig& config, Script& script) : script_(script), agent_(make_config(config)) {}
+  std::string connect() override { return agent_.connect(); }
+  std::string act(std::string_view message) override {
+    std::string reply = agent_.act(message);
+    const agent::WorldModel& w = agent_.world();
+    if (w.vision().seen) script_.estimates[cycle_of(w.game().server_time)] = {w.self(), w.ball()};
+    return reply;
+  }
+
+ private:
+  static agent::AgentConfig make_config(const LocalizationRunConfig& c) {
+    agent::AgentConfig a;
+    a.team = kTeam;
+    a.unum = 1;
+    a.robot_type = c.robot_type;
+    a.param_files = c.param_files;
+    a.data_dir = c.data_dir;
+    a.seed = c.seed;
+    return a;
+  }
+  Script& script_;
+  agent::Agent agent_;
+};
+
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -180,7 +208,12 @@ LocalizationRunResult run_localization(const LocalizationRunConfig& config) {
   const Path path;
   Script script;
   script.start = path.pose(0.0);
-  auto owned = std::make_unique<LocalizationAgent>(config, script);
+  std::unique_ptr<server::InProcessAgent> owned;
+  if (config.full_agent) {
+    owned = std::make_unique<FullAgent>(config, script);
+  } else {
+    owned = std::make_unique<LocalizationAgent>(config, script);
+  }
   const server::AgentId id = sim.connect_inprocess(std::move(owned), "localization");
 
   for (int i = 0; i < kHandshakeCycles; ++i) sim.cycle();

@@ -6,7 +6,7 @@
 // The walk engine does not exist yet, so the robot is carried along the path by trainer commands each cycle
 // ((agent (unum 1)(team Left)(move x y z rot))), and the commanded motion is handed to the world model as the
 // Odometry a walk would report. The agent is a small in-process agent around agent::WorldModel (parse,
-// update, hold every joint, scan with the head).
+// update, hold every joint, scan with the head), or kicklab's full agent::Agent (full_agent).
 #include <cstdint>
 #include <filesystem>
 #include <vector>
@@ -35,6 +35,11 @@ struct LocalizationRunConfig {
   double odometry_translation_scale = 1.0;
   double odometry_rotation_scale = 1.0;
   std::vector<std::filesystem::path> param_files;  // agent parameter overlays (core/parameters.hpp)
+  // true: the player is kicklab's full agent::Agent (its behaviour beams it and scans with the head; it
+  // reports the walk's odometry, zero until a walk exists, so the world model follows the carried robot
+  // by vision alone). false: the small in-process agent above, which hands the commanded motion to the
+  // world model as odometry.
+  bool full_agent = true;
 };
 
 struct LocalizationRunResult {

@@ -1,6 +1,7 @@
 // The accuracy figures on the embedded simulator with rcssserver3d's vision noise on (the full
 // count is `kicklab bench agent`): a robot carried along a figure eight at 0.4 m/s while it scans with its
-// head, the ball put near it every few seconds.
+// head, the ball put near it every few seconds. The player is kicklab's full agent unless a test says
+// otherwise.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -41,8 +42,24 @@ TEST(LocalizationRun, BiasedOdometryStillMeetsTheFigures) {
   c.seconds = 30.0;
   c.speed = 0.4;
   c.seed = 2;
+  c.full_agent = false;  // the odometry is the small agent's
   c.odometry_translation_scale = 1.15;
   c.odometry_rotation_scale = 0.85;
+  const tasks::LocalizationRunResult r = run(c);
+  ASSERT_GT(r.position_errors.size(), 400u);
+  EXPECT_LT(r.position_median, 0.1);
+  EXPECT_LT(r.position_p95, 0.3);
+  EXPECT_LT(r.ball_median, 0.1);
+}
+
+// The small in-process agent hands the commanded motion to the world model as odometry (what the walk
+// engine will do), with the same result.
+TEST(LocalizationRun, CommandedOdometryMeetsTheFigures) {
+  tasks::LocalizationRunConfig c;
+  c.seconds = 30.0;
+  c.speed = 0.4;
+  c.seed = 3;
+  c.full_agent = false;
   const tasks::LocalizationRunResult r = run(c);
   ASSERT_GT(r.position_errors.size(), 400u);
   EXPECT_LT(r.position_median, 0.1);
@@ -55,6 +72,7 @@ TEST(LocalizationRun, EveryRobotType) {
   for (int type = 1; type <= 4; ++type) {
     tasks::LocalizationRunConfig c;
     c.robot_type = type;
+    c.full_agent = false;  // fixed parameters for every type (no type overlays of other concerns)
     c.seconds = 12.0;
     c.speed = 0.6;
     c.seed = 10 + static_cast<std::uint64_t>(type);

@@ -97,8 +97,20 @@ TEST(WorldModel, TeamMessageCarriesOurPose) {
   agent::WorldModel wm(w.model(), world_parameters(), field, "kicklab", 1);
   const SyntheticPose pose{-4.0, -2.0, 0.7, 0.0};
   wm.on_beam(pose.x, pose.y, pose.heading * 180.0 / kPi);
-  for (int i = 0; i < 9; ++i) wm.update(w.perceive(pose, 0.02 * (i + 1), i % 3 == 0), {});
-  const auto m = agent::decode_team_message(wm.team_message(), wm.game().game_time, 0.1);
+  // Player 1 speaks on cycles 0, 22, 44, ... and stays silent on the others.
+  int spoke = 0;
+  std::string text;
+  for (int i = 0; i < 44; ++i) {
+    wm.update(w.perceive(pose, 0.02 * (i + 1), i % 3 == 0), {});
+    const std::string said = wm.team_message();
+    if (!said.empty()) {
+      ++spoke;
+      text = said;
+      EXPECT_EQ((i + 1) % 22, 0) << "cycle " << i + 1;
+    }
+  }
+  EXPECT_EQ(spoke, 2);
+  const auto m = agent::decode_team_message(text, wm.game().game_time, 0.1);
   ASSERT_TRUE(m.has_value());
   EXPECT_EQ(m->unum, 1);
   EXPECT_NEAR(m->position.x(), -4.0, 0.03);

@@ -1,5 +1,6 @@
 #include "agent/world/world_model.hpp"
 
+#include <cmath>
 #include <numbers>
 
 #include "agent/world/ball_filter.hpp"
@@ -21,7 +22,10 @@ struct WorldModel::Impl {
         vision_processor(model, field, team_name),
         localizer(field, LocalizerParams::from(params), seed),
         ball_filter(BallFilterParams::from(params)),
-        player_tracker(PlayerTrackerParams::from(params), team_name) {
+        player_tracker(PlayerTrackerParams::from(params), team_name),
+        say_slot_cycles(static_cast<long>(params.get("world.team_message.slot_cycles"))),
+        say_slots(static_cast<long>(params.get("world.team_message.slots"))),
+        cycle(params.get("world.cycle")) {
     game.team_name = std::move(team_name);
   }
   FieldModel field;  // a copy: the modules keep references to it
@@ -31,6 +35,8 @@ struct WorldModel::Impl {
   Localizer localizer;
   BallFilter ball_filter;
   PlayerTracker player_tracker;
+  long say_slot_cycles, say_slots;
+  double cycle;
   GameInfo game;
   BodyState body;
   VisionFrame vision;
@@ -77,7 +83,9 @@ std::vector<std::string_view> WorldModel::inputs() { return {PerceptionInput::kN
 
 std::string WorldModel::team_message() const {
   const Impl& m = *impl_;
-  if (m.game.unum < 1 || m.game.unum > 11) return {};
+  if (m.game.unum < 1 || m.game.unum > 11 || m.say_slot_cycles < 1 || m.say_slots < 1) return {};
+  const long now = std::lround(m.game.server_time / m.cycle);
+  if (now % (m.say_slot_cycles * m.say_slots) != m.say_slot_cycles * ((m.game.unum - 1) % m.say_slots)) return {};
   TeamMessage t;
   t.unum = m.game.unum;
   t.game_time = m.game.game_time;

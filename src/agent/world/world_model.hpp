@@ -52,8 +52,10 @@ class WorldModel {
   // The representations the runtime provides: "Perception", "Odometry".
   static std::vector<std::string_view> inputs();
 
-  // This cycle's say message for teammates (team_message.hpp): our pose, fall state and ball; empty
-  // before the number is known.
+  // This cycle's say message for teammates (team_message.hpp): our pose, fall state and ball. Empty
+  // before the number is known and outside our time slot: rcssserver3d lets a team be heard once every 2
+  // cycles, so player n speaks when the server cycle mod (2 * 11) is 2 (n - 1) (UT Austin Villa's slots;
+  // world.team_message.* parameters).
   std::string team_message() const;
   // The torso's height above the ground from the last vision frame (m).
   double torso_height() const;
