@@ -8,6 +8,7 @@
 
 #include "agent/tcp_client.hpp"
 #include "field_harness.hpp"
+#include "protocol/framing.hpp"
 #include "server/server.hpp"
 
 using namespace kicklab;
@@ -90,6 +91,57 @@ TEST(AgentOverTcp, ACloseByTheServerEndsTheRun) {
   client.join();
   EXPECT_EQ(report.end, "server closed the connection");
   EXPECT_GT(report.perceptions, 40u);
+}
+
+TEST(AgentOverTcp, ActsOnTheNewestOfQueuedPerceptionsAndCountsTheOthersAsSkipped) {
+  // Real perceptions of a run, replayed by a hand-made server: one, then three at once (the agent was slow
+  // in real-time mode), then one more.
+  AgentOnField f(config(), kSimSeed);
+  for (int i = 0; i < 60; ++i) f.sim().cycle();
+  const auto& p = f.player().perceptions;
+  ASSERT_GT(p.size(), 20u);
+
+  asio::io_context io;
+  asio::ip::tcp::acceptor acceptor(io, asio::ip::tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+  agent::Agent a(config());
+  std::vector<std::string> seen;
+  agent::ClientOptions co;
+  co.on_cycle = [&](std::string_view perception, std::string_view) { seen.emplace_back(perception); };
+  agent::ClientReport report;
+  std::thread client([&] { report = agent::run_tcp_agent(a, "127.0.0.1", acceptor.local_endpoint().port(), co); });
+  asio::ip::tcp::socket s(io);
+  acceptor.accept(s);
+  protocol::FrameDecoder decoder;
+  const auto next_frame = [&] {
+    std::string payload;
+    char buf[4096];
+    while (decoder.next(payload) != protocol::FrameDecoder::Status::Frame) {
+      const std::size_t n = s.read_some(asio::buffer(buf));
+      decoder.feed(buf, n);
+    }
+    return payload;
+  };
+  const auto send = [&](std::initializer_list<std::size_t> which) {
+    std::string bytes;
+    for (std::size_t i : which) protocol::append_frame(bytes, p[i]);
+    asio::write(s, asio::buffer(bytes));
+  };
+  EXPECT_EQ(next_frame(), "(scene rsg/agent/nao/nao_hetero.rsg 1)");
+  send({10});
+  EXPECT_EQ(next_frame().rfind("(init", 0), 0u);
+  send({11, 12, 13});
+  next_frame();
+  send({14});
+  next_frame();
+  s.close();
+  client.join();
+  EXPECT_EQ(report.end, "server closed the connection");
+  EXPECT_EQ(report.perceptions, 3u);
+  EXPECT_EQ(report.skipped, 2u);
+  ASSERT_EQ(seen.size(), 3u);
+  EXPECT_EQ(seen[1], p[13]);  // the newest of the three
+  EXPECT_EQ(a.cycles(), 3u);
+  EXPECT_EQ(a.lost_cycles(), 2u);  // 11 and 12 were never acted on
 }
 
 TEST(AgentOverTcp, AFailedConnectionNamesHostAndPort) {
