@@ -4,6 +4,9 @@
 // `kicklab bench match`: the wall time of one full game (issue 3, "Speed"): 22 in-process robots of
 // kicklab's own team, 2 x 300 s, one thread; with --jobs 2 also two such games at once (separate processes)
 // to show whether a second core doubles the throughput.
+// `kicklab bench agent`: the agent's figures (issue 5, "Reported figures"): the world model's localization
+// and ball errors on a walk with vision noise (tasks/localization_run.hpp) and the get-up trials from the
+// front and the back (tasks/getup_trials.hpp).
 #include <fmt/format.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -12,6 +15,8 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -20,11 +25,14 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "apps/commands.hpp"
 #include "bench/scenarios/sim_bench.hpp"
 #include "match/games.hpp"
 #include "match/match.hpp"
+#include "tasks/getup_trials.hpp"
+#include "tasks/localization_run.hpp"
 
 namespace kicklab::apps {
 
@@ -186,6 +194,102 @@ int run_bench_match(const BenchMatchArgs& a) {
   return 0;
 }
 
+// ---- `kicklab bench agent` (issue 5, "Reported figures") ----
+
+struct BenchAgentArgs {
+  bool json = false;
+  bool quick = false;
+  int type = 0;
+  std::uint64_t seed = 1;
+  int trials = 20;        // get-up trials per side
+  double seconds = 60.0;  // simulated seconds of the localization walk
+};
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+int run_bench_agent(const BenchAgentArgs& a) {
+  auto log = spdlog::stderr_color_mt("bench");
+  log->set_level(spdlog::level::warn);
+  spdlog::set_default_logger(log);
+  const bool progress = isatty(STDERR_FILENO) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  const auto wall = [&start] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+
+  tasks::LocalizationRunConfig lc;
+  lc.robot_type = a.type;
+  lc.seed = a.seed;
+  lc.seconds = a.quick ? std::min(a.seconds, 10.0) : a.seconds;
+  if (progress) std::fprintf(stderr, "localization: %.0f s walk with vision noise ...\n", lc.seconds);
+  const tasks::LocalizationRunResult loc = tasks::run_localization(lc);
+
+  const int trials = a.quick ? std::min(a.trials, 2) : a.trials;
+  const auto getup = [&](tasks::FallSide side, const char* name) {
+    tasks::GetupTrialsConfig gc;
+    gc.robot_type = a.type;
+    gc.side = side;
+    gc.trials = trials;
+    gc.seed = a.seed;
+    if (progress) std::fprintf(stderr, "get-up from the %s: %d trials ...\n", name, trials);
+    return tasks::run_getup_trials(gc);
+  };
+  const tasks::GetupTrialsResult front = getup(tasks::FallSide::Front, "front");
+  const tasks::GetupTrialsResult back = getup(tasks::FallSide::Back, "back");
+  std::vector<double> times = front.times;
+  times.insert(times.end(), back.times.begin(), back.times.end());
+  const auto fraction = [](const tasks::GetupTrialsResult& r) {
+    return r.trials > 0 ? static_cast<double>(r.successes) / r.trials : 0.0;
+  };
+
+  nlohmann::json j;
+  j["robot_type"] = a.type;
+  j["seed"] = a.seed;
+  j["quick"] = a.quick;
+  j["localization_seconds"] = loc.seconds_simulated;
+  j["localization_samples"] = loc.position_errors.size();
+  j["localization_median_m"] = loc.position_median;
+  j["localization_p95_m"] = loc.position_p95;
+  j["heading_median_rad"] = loc.heading_median;
+  j["ball_samples"] = loc.ball_errors.size();
+  j["ball_median_m"] = loc.ball_median;
+  j["getup_trials"] = trials;
+  j["getup_front_success"] = fraction(front);
+  j["getup_back_success"] = fraction(back);
+  j["getup_front_median_s"] = front.median_time;
+  j["getup_back_median_s"] = back.median_time;
+  j["getup_median_s"] = median_of(times);
+  // The issue's targets: localization < 0.1 m median and < 0.3 m at the 95th percentile, ball < 0.1 m
+  // median, get-up 20 of 20 from each side.
+  j["meets_targets"] = loc.position_median < 0.1 && loc.position_p95 < 0.3 && loc.ball_median < 0.1 &&
+                       front.successes == front.trials && back.successes == back.trials;
+  j["wall_s"] = wall();
+  j["build"] = kKicklabBuild;
+
+  if (a.json) {
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    fmt::print("agent benchmark: Nao type {}, seed {}{}, {} build\n", a.type, a.seed, a.quick ? " (quick)" : "",
+               kKicklabBuild);
+    fmt::print("  localization ({:.0f} s walk, {} vision cycles): median {:.3f} m (target < 0.1), p95 {:.3f} m "
+               "(< 0.3), heading median {:.1f} deg\n",
+               loc.seconds_simulated, loc.position_errors.size(), loc.position_median, loc.position_p95,
+               loc.heading_median * 180.0 / 3.141592653589793);
+    fmt::print("  ball ({} sightings within 5 m): median {:.3f} m (target < 0.1)\n", loc.ball_errors.size(),
+               loc.ball_median);
+    fmt::print("  get-up: front {}/{}, back {}/{} (target 20/20 each), median {:.2f} s from lying to standing\n",
+               front.successes, front.trials, back.successes, back.trials, j["getup_median_s"].get<double>());
+    fmt::print("  {:.1f} s wall\n", wall());
+  }
+  std::fflush(stdout);
+  return 0;
+}
+
 }  // namespace
 
 void register_bench_command(CLI::App& app) {
@@ -237,6 +341,32 @@ void register_bench_command(CLI::App& app) {
       throw;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "kicklab bench match: %s\n", e.what());
+      finish(1);
+    }
+  });
+
+  auto ag = std::make_shared<BenchAgentArgs>();
+  CLI::App* agent = bench->add_subcommand(
+      "agent", "the agent's figures: localization and ball error with vision noise, get-up success and time");
+  agent->add_flag("--json", ag->json,
+                  "print one JSON object (localization_median_m, localization_p95_m, ball_median_m, "
+                  "getup_front_success, getup_back_success, getup_median_s, ...)");
+  agent->add_flag("--quick", ag->quick, "a 10 s walk and 2 get-ups per side: checks that it runs");
+  agent->add_option("--type", ag->type, "robot type")->capture_default_str()->check(CLI::Range(0, 4));
+  agent->add_option("--seed", ag->seed, "seed of the simulations and the agent")->capture_default_str();
+  agent->add_option("--trials", ag->trials, "get-up trials per side")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  agent->add_option("--seconds", ag->seconds, "simulated seconds of the localization walk")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e5));
+  agent->callback([ag] {
+    try {
+      finish(run_bench_agent(*ag));
+    } catch (const CLI::Error&) {
+      throw;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "kicklab bench agent: %s\n", e.what());
       finish(1);
     }
   });
