@@ -124,6 +124,21 @@ TEST(Agent, MalformedPerceptionIsCountedAnsweredWithSynAndKeepsState) {
   EXPECT_GT(f.uprightness(), kUprightCos);
 }
 
+TEST(Agent, SparsePerceptionsAreActedOnWithoutFaults) {
+  // Well-formed but thin messages (an rcssserver3d perception always has time, GS and the joints; a
+  // broken or hostile server need not): the agent answers each without throwing.
+  agent::Agent a(config(1, 0));
+  EXPECT_EQ(a.act("").rfind("(init (unum 1)(teamname Alpha))", 0), 0u);
+  EXPECT_NO_THROW(a.act("(time (now 1.00))"));
+  EXPECT_NO_THROW(a.act("(GS (t 0.00) (pm PlayOn))"));
+  EXPECT_NO_THROW(a.act("(time (now 1.04))(GS (unum 1) (team left) (t 0.00) (pm BeforeKickOff))(hj (n hj1) (ax 0.00))"));
+  const std::string reply = a.act("(time (now 1.06))(GS (t 0.00) (pm BeforeKickOff))");
+  EXPECT_EQ(reply.substr(reply.size() - 5), "(syn)");
+  EXPECT_EQ(a.faults(), 0u);
+  EXPECT_EQ(a.cycles(), 5u);
+  EXPECT_EQ(a.lost_cycles(), 1u);  // 1.00 -> 1.04
+}
+
 TEST(Agent, CountsLostCyclesFromTheServerTime) {
   // Perceptions of a real run, then a fresh agent that sees only every third one (two lost in between).
   AgentOnField f(config(2, 0), 14);
