@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <thread>
 
 #include "agent/tcp_client.hpp"
@@ -53,7 +54,11 @@ TEST(AgentOverTcp, BehavesExactlyAsInProcess) {
   std::atomic<bool> stop{false};
   agent::ClientReport report;
   agent::ClientOptions co;
-  co.on_cycle = [&](std::string_view, std::string_view reply) { tcp_replies.emplace_back(reply); };
+  std::atomic<std::size_t> acted{0};
+  co.on_cycle = [&](std::string_view, std::string_view reply) {
+    tcp_replies.emplace_back(reply);
+    ++acted;
+  };
   std::thread client([&] { report = agent::run_tcp_agent(tcp_agent, "127.0.0.1", server.agent_port(), co, &stop); });
   const auto stats = server.run(server::RunLimits{kCycles, 120.0, {}});
   EXPECT_EQ(stats.cycles, kCycles);
@@ -61,6 +66,10 @@ TEST(AgentOverTcp, BehavesExactlyAsInProcess) {
   ASSERT_EQ(agents.size(), 1u);
   ASSERT_TRUE(agents[0].robot);
   const Eigen::Isometry3d tcp_pose = server.simulation().world().torso_pose(*agents[0].robot);
+  // The last cycle's perception is on its way: let the agent answer it, as the in-process one did.
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (acted.load() < inprocess_replies.size() && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   stop = true;
   client.join();
   EXPECT_EQ(report.end, "stopped");
