@@ -50,16 +50,25 @@ struct Watched {
 
 }  // namespace
 
-TEST(StartAndKillScripts, ElevenAgentsTakeNumbersAndLegalTypesBeamToTheFormationStandAndAreKilled) {
+// Sync mode: a cycle once every agent has answered, so a loaded CI machine only slows the run down. Real
+// time: 20 ms cycles whatever the agents do, as in a competition (a slow agent loses cycles and acts on
+// the newest perception).
+class StartAndKillScripts : public ::testing::TestWithParam<bool> {};
+
+TEST_P(StartAndKillScripts, ElevenAgentsTakeNumbersAndLegalTypesBeamToTheFormationStandAndAreKilled) {
   if (!has_agent_command()) GTEST_SKIP() << kicklab_binary() << " without the agent command";
-  const fs::path dir = kicklab::testing::unique_temp_path("start-kill");
+  const bool sync = GetParam();
+  const fs::path dir = kicklab::testing::unique_temp_path(sync ? "start-kill-sync" : "start-kill-rt");
   fs::create_directories(dir);
   const fs::path pidfile = dir / "team.pids";
 
-  // The server: sync mode (a cycle once every agent has answered), so a loaded CI machine only slows it.
-  Child server({kicklab_binary().string(), "server", "--sync", "--port", "0", "--monitor-port", "0", "--seed",
-                "3", "--sync-skip-timeout", "20s", "--sync-drop-timeout", "40s"},
-               dir / "server.log");
+  std::vector<std::string> server_args{kicklab_binary().string(), "server", "--port", "0", "--monitor-port", "0",
+                                       "--seed", "3"};
+  if (sync) {
+    for (const char* a : {"--sync", "--sync-skip-timeout", "20s", "--sync-drop-timeout", "40s"})
+      server_args.emplace_back(a);
+  }
+  Child server(server_args, dir / "server.log");
   const auto ports =
       server.wait_for_output(std::regex(R"(agents on 127\.0\.0\.1:(\d+), monitors on 127\.0\.0\.1:(\d+))"), 20s);
   ASSERT_TRUE(ports) << server.output();
@@ -151,7 +160,10 @@ TEST(StartAndKillScripts, ElevenAgentsTakeNumbersAndLegalTypesBeamToTheFormation
   fs::remove_all(dir);
 }
 
-TEST(StartAndKillScripts, RefuseIllegalTypesAndAMissingPidFile) {
+INSTANTIATE_TEST_SUITE_P(Modes, StartAndKillScripts, ::testing::Values(true, false),
+                         [](const ::testing::TestParamInfo<bool>& i) { return i.param ? "Sync" : "RealTime"; });
+
+TEST(StartAndKillScriptsErrors, RefuseIllegalTypesAndAMissingPidFile) {
   const fs::path scripts = kicklab::testing::source_dir() / "scripts";
   const fs::path pidfile = kicklab::testing::unique_temp_path("none.pids");
   const std::string env = "KICKLAB_BIN=/bin/true KICKLAB_PIDFILE=" + quoted(pidfile.string());
