@@ -16,12 +16,14 @@ constexpr double kMinTriangulationBase = 0.5;
 double wrap(double a) { return std::remainder(a, 2.0 * kPi); }
 
 // Ground point -> team point for a pose (see SelfPose::to_team), and its derivative by the heading.
-Eigen::Vector2d to_team(const Eigen::Vector2d& p, double h, const Eigen::Vector2d& g) {
-  const double c = std::cos(h), s = std::sin(h);
+// The _cs form takes cos and sin of the heading, computed once for the many points seen from one pose.
+Eigen::Vector2d to_team_cs(const Eigen::Vector2d& p, double c, double s, const Eigen::Vector2d& g) {
   return p + Eigen::Vector2d(s * g.x() + c * g.y(), -c * g.x() + s * g.y());
 }
-Eigen::Vector2d to_team_dh(double h, const Eigen::Vector2d& g) {
-  const double c = std::cos(h), s = std::sin(h);
+Eigen::Vector2d to_team(const Eigen::Vector2d& p, double h, const Eigen::Vector2d& g) {
+  return to_team_cs(p, std::cos(h), std::sin(h), g);
+}
+Eigen::Vector2d to_team_dh_cs(double c, double s, const Eigen::Vector2d& g) {
   return {c * g.x() - s * g.y(), s * g.x() + c * g.y()};
 }
 
@@ -30,6 +32,135 @@ Eigen::Vector2d nearest_on_segment(const Eigen::Vector2d& p, const FieldLine& l)
   const double len2 = d.squaredNorm();
   const double t = len2 > 0.0 ? std::clamp((p - l.a).dot(d) / len2, 0.0, 1.0) : 0.0;
   return l.a + t * d;
+}
+
+// Squared distance from p to a segment's axis-aligned bounding box: never more than to the segment, so a
+// line whose box is no nearer than the best distance so far cannot be the nearest (most of the field's 21
+// lines are skipped at the price of a few comparisons).
+double box_distance2(const Eigen::Vector2d& p, const FieldLine& l) {
+  const double dx = std::max({std::min(l.a.x(), l.b.x()) - p.x(), p.x() - std::max(l.a.x(), l.b.x()), 0.0});
+  const double dy = std::max({std::min(l.a.y(), l.b.y()) - p.y(), p.y() - std::max(l.a.y(), l.b.y()), 0.0});
+  return dx * dx + dy * dy;
+}
+
+// The smallest squared distance from p to a line when it is below `bound` (and the nearest point in
+// `nearest`), else `bound` (and `nearest` untouched).
+double nearest_line_distance2(const Eigen::Vector2d& p, const std::vector<FieldLine>& lines, double bound,
+                              Eigen::Vector2d& nearest) {
+  double best = bound;
+  for (const FieldLine& l : lines) {
+    if (box_distance2(p, l) >= best) continue;
+    const Eigen::Vector2d q = nearest_on_segment(p, l);
+    const double d2 = (p - q).squaredNorm();
+    if (d2 < best) {
+      best = d2;
+      nearest = q;
+    }
+  }
+  return best;
+}
+
+// A bound a little above the robust cap's distance: a line point no line comes nearer to than this costs the
+// cap whatever its exact distance, so no line beyond it needs to be looked at.
+constexpr double kCapBoundMargin = 1e-6;
+
+// The field lines that can come within sqrt(reach2) of a point, by the point's cell of a grid over the lines'
+// extent: built once per vision frame, it leaves two or three of the 21 lines to measure per line point and
+// particle. A line left out of a cell is farther than sqrt(reach2) from all of it, so the nearest distance
+// below sqrt(reach2) is the same as over all lines (outside the grid all lines are looked at).
+class LineGrid {
+ public:
+  LineGrid(const std::vector<FieldLine>& lines, double reach2) : lines_(lines), reach2_(reach2) {
+    const double reach = std::sqrt(reach2);
+    lo_ = hi_ = lines.empty() ? Eigen::Vector2d::Zero() : lines.front().a;
+    for (const FieldLine& l : lines) {
+      lo_ = lo_.cwiseMin(l.a).cwiseMin(l.b);
+      hi_ = hi_.cwiseMax(l.a).cwiseMax(l.b);
+    }
+    lo_ -= Eigen::Vector2d::Constant(reach);
+    hi_ += Eigen::Vector2d::Constant(reach);
+    nx_ = static_cast<int>(std::ceil((hi_.x() - lo_.x()) / kCell)) + 1;
+    ny_ = static_cast<int>(std::ceil((hi_.y() - lo_.y()) / kCell)) + 1;
+    start_.reserve(static_cast<std::size_t>(nx_ * ny_) + 1);
+    for (int ix = 0; ix < nx_; ++ix) {
+      for (int iy = 0; iy < ny_; ++iy) {
+        start_.push_back(static_cast<int>(index_.size()));
+        const Eigen::Vector2d c0 =
+            lo_ + kCell * Eigen::Vector2d(ix, iy) - Eigen::Vector2d::Constant(kCellMargin);
+        const Eigen::Vector2d c1 = c0 + Eigen::Vector2d::Constant(kCell + 2.0 * kCellMargin);
+        for (std::size_t i = 0; i < lines.size(); ++i) {
+          const FieldLine& l = lines[i];
+          const double dx =
+              std::max({std::min(l.a.x(), l.b.x()) - c1.x(), c0.x() - std::max(l.a.x(), l.b.x()), 0.0});
+          const double dy =
+              std::max({std::min(l.a.y(), l.b.y()) - c1.y(), c0.y() - std::max(l.a.y(), l.b.y()), 0.0});
+          if (dx * dx + dy * dy < reach2_) index_.push_back(static_cast<int>(i));
+        }
+      }
+    }
+    start_.push_back(static_cast<int>(index_.size()));
+  }
+
+  // As nearest_line_distance2 (for a bound above reach2 or a point off the grid it is that).
+  double nearest_distance2(const Eigen::Vector2d& p, double bound) const {
+    Eigen::Vector2d unused;
+    const double fx = (p.x() - lo_.x()) / kCell, fy = (p.y() - lo_.y()) / kCell;
+    if (bound > reach2_ || !(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) {
+      return nearest_line_distance2(p, lines_, bound, unused);
+    }
+    const int cell = static_cast<int>(fx) * ny_ + static_cast<int>(fy);
+    double best = bound;
+    const auto first = static_cast<std::size_t>(start_[static_cast<std::size_t>(cell)]);
+    const auto last = static_cast<std::size_t>(start_[static_cast<std::size_t>(cell) + 1]);
+    for (std::size_t k = first; k < last; ++k) {
+      const FieldLine& l = lines_[static_cast<std::size_t>(index_[k])];
+      if (box_distance2(p, l) >= best) continue;
+      const Eigen::Vector2d q = nearest_on_segment(p, l);
+      best = std::min(best, (p - q).squaredNorm());
+    }
+    return best;
+  }
+
+ private:
+  static constexpr double kCell = 1.0;         // m: a few lines per cell at line points' cap distances
+  static constexpr double kCellMargin = 1e-3;  // m: cells overlap a little against rounding at their edges
+  const std::vector<FieldLine>& lines_;
+  double reach2_;
+  Eigen::Vector2d lo_, hi_;
+  int nx_ = 0, ny_ = 0;
+  std::vector<int> start_;  // per cell (x-major): its first entry in index_; one more at the end
+  std::vector<int> index_;  // line numbers
+};
+
+// The robust bound of a line point's squared distance (see Localizer::cost).
+double line_bound(const LocalizerObservation& o, double cap) {
+  return cap * o.sigma * o.sigma * (1.0 + kCapBoundMargin);
+}
+
+// Localizer::cost, with the lines looked up in `grid` when there is one.
+double pose_cost(const Eigen::Vector2d& position, double heading, std::span<const LocalizerObservation> obs,
+                 const std::vector<FieldLine>& lines, double cap, const LineGrid* grid) {
+  const double c = std::cos(heading), s = std::sin(heading);
+  double sum = 0.0;
+  for (const LocalizerObservation& o : obs) {
+    const Eigen::Vector2d t = to_team_cs(position, c, s, o.ground);
+    double r = 0.0;
+    if (o.landmark) {
+      r = (t - *o.landmark).norm();
+    } else {
+      const double bound = line_bound(o, cap);
+      Eigen::Vector2d unused;
+      const double d2 = grid != nullptr ? grid->nearest_distance2(t, bound)
+                                        : nearest_line_distance2(t, lines, bound, unused);
+      if (d2 >= bound) {  // beyond the cap from every line
+        sum += cap;
+        continue;
+      }
+      r = std::sqrt(d2);
+    }
+    sum += std::min(r * r / (o.sigma * o.sigma), cap);
+  }
+  return sum;
 }
 
 }  // namespace
@@ -139,17 +270,8 @@ std::vector<LocalizerObservation> Localizer::observations(const GameInfo& game, 
 }
 
 double Localizer::nearest_line_residual(const Eigen::Vector2d& team, Eigen::Vector2d* normal) const {
-  double best = 1e18;
   Eigen::Vector2d best_q = team;
-  for (const FieldLine& l : field_.lines) {
-    const Eigen::Vector2d q = nearest_on_segment(team, l);
-    const double d2 = (team - q).squaredNorm();
-    if (d2 < best) {
-      best = d2;
-      best_q = q;
-    }
-  }
-  const double d = std::sqrt(best);
+  const double d = std::sqrt(nearest_line_distance2(team, field_.lines, 1e18, best_q));
   if (normal != nullptr) *normal = d > 1e-12 ? Eigen::Vector2d((team - best_q) / d) : Eigen::Vector2d::Zero();
   return d;
 }
@@ -157,13 +279,7 @@ double Localizer::nearest_line_residual(const Eigen::Vector2d& team, Eigen::Vect
 double Localizer::cost(const Eigen::Vector2d& position, double heading,
                        std::span<const LocalizerObservation> obs) const {
   const double cap = params_.outlier_sigmas * params_.outlier_sigmas;
-  double sum = 0.0;
-  for (const LocalizerObservation& o : obs) {
-    const Eigen::Vector2d t = to_team(position, heading, o.ground);
-    const double r = o.landmark ? (t - *o.landmark).norm() : nearest_line_residual(t, nullptr);
-    sum += std::min(r * r / (o.sigma * o.sigma), cap);
-  }
-  return sum;
+  return pose_cost(position, heading, obs, field_.lines, cap, nullptr);
 }
 
 void Localizer::predict(const Odometry& odometry) {
@@ -184,8 +300,16 @@ void Localizer::predict(const Odometry& odometry) {
 
 void Localizer::weigh_and_resample(std::span<const LocalizerObservation> obs) {
   const std::size_t n = particles_.size();
+  const double cap = params_.outlier_sigmas * params_.outlier_sigmas;
+  double reach2 = 0.0;
+  for (const LocalizerObservation& o : obs) {
+    if (!o.landmark) reach2 = std::max(reach2, line_bound(o, cap));
+  }
+  const LineGrid grid(field_.lines, reach2);
   std::vector<double> log_w(n);
-  for (std::size_t i = 0; i < n; ++i) log_w[i] = -0.5 * cost(particles_[i].position, particles_[i].heading, obs);
+  for (std::size_t i = 0; i < n; ++i) {
+    log_w[i] = -0.5 * pose_cost(particles_[i].position, particles_[i].heading, obs, field_.lines, cap, &grid);
+  }
   const double top = *std::max_element(log_w.begin(), log_w.end());
   double total = 0.0;
   for (std::size_t i = 0; i < n; ++i) total += weights_[i] = std::exp(log_w[i] - top);
@@ -261,9 +385,10 @@ Localizer::Particle Localizer::refine(Particle start, std::span<const LocalizerO
       h += w * j.transpose() * j;
       g += w * j.transpose() * r;
     };
+    const double c = std::cos(x.heading), s = std::sin(x.heading);
     for (const LocalizerObservation& o : obs) {
-      const Eigen::Vector2d t = to_team(x.position, x.heading, o.ground);
-      const Eigen::Vector2d dh = to_team_dh(x.heading, o.ground);
+      const Eigen::Vector2d t = to_team_cs(x.position, c, s, o.ground);
+      const Eigen::Vector2d dh = to_team_dh_cs(c, s, o.ground);
       if (o.landmark) {
         const Eigen::Vector2d r = (t - *o.landmark) / o.sigma;
         const double w = std::min(1.0, params_.outlier_sigmas / std::max(r.norm(), 1e-12));  // Huber
