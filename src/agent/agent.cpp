@@ -45,15 +45,12 @@ void check_config(const AgentConfig& c) {
     throw std::invalid_argument(fmt::format("agent: robot type {} is not 0..4", c.robot_type));
 }
 
-// The pipeline in running order. The motion layer's Odometry reaches the world model one cycle later, as
-// an input the runtime hands over (WorldModel::inputs()), so within a cycle the runtime, not the motion
-// layer, is its provider.
+// The pipeline in running order. The motion layer's Odometry reaches the world model one cycle later: the
+// localizer declares it as used from the previous cycle (core/module.hpp).
 std::vector<ModuleInfo> pipeline() {
   std::vector<ModuleInfo> modules = WorldModel::modules();
   modules.push_back(module_info<BasicPlayer>());
-  ModuleInfo motion = module_info<MotionManager>();
-  std::erase(motion.provides, Odometry::kName);
-  modules.push_back(std::move(motion));
+  modules.push_back(module_info<MotionManager>());
   return modules;
 }
 

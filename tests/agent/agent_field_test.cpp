@@ -183,4 +183,9 @@ TEST(Agent, ItsModulesRunInAnOrderThatProvidesEveryInput) {
   EXPECT_NE(text.find("MotionManager: MotionRequest, BodyState, GameInfo -> JointRequest"), std::string::npos)
       << text;
   EXPECT_LT(text.find("BasicPlayer"), text.find("MotionManager"));
+  // The odometry loop is declared, not hidden: the localizer reads the motion layer's of the last cycle.
+  EXPECT_NE(text.find("Localizer: GameInfo, VisionFrame, BodyState (previous cycle: Odometry) -> SelfPose"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("-> JointRequest, Odometry"), std::string::npos) << text;
 }

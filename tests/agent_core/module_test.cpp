@@ -26,6 +26,20 @@ struct BallFilter {
   using Requires = ka::Requires<Percept, Pose>;
   using Provides = ka::Provides<Ball>;
 };
+struct Odom {
+  static constexpr std::string_view kName = "Odom";
+};
+struct OdomLocalizer {
+  static constexpr std::string_view kName = "OdomLocalizer";
+  using Requires = ka::Requires<Percept>;
+  using Provides = ka::Provides<Pose>;
+  using Uses = ka::Uses<Odom>;
+};
+struct Motion {
+  static constexpr std::string_view kName = "Motion";
+  using Requires = ka::Requires<Pose>;
+  using Provides = ka::Provides<Odom>;
+};
 struct OtherLocalizer {
   static constexpr std::string_view kName = "OtherLocalizer";
   using Requires = ka::Requires<>;
@@ -58,4 +72,12 @@ TEST(ModuleOrder, NamesTheModuleAndTheMissingRepresentation) {
 TEST(ModuleOrder, RejectsTwoProvidersOfOneRepresentation) {
   EXPECT_EQ(error_of({ka::module_info<Localizer>(), ka::module_info<OtherLocalizer>()}),
             "module OtherLocalizer provides Pose, already provided by Localizer");
+}
+
+TEST(ModuleOrder, APreviousCycleValueMayComeFromALaterModuleButNeedsAProvider) {
+  EXPECT_EQ(error_of({ka::module_info<OdomLocalizer>(), ka::module_info<Motion>()}), "");
+  EXPECT_EQ(error_of({ka::module_info<OdomLocalizer>()}),
+            "module OdomLocalizer uses Odom of the previous cycle, which no module provides");
+  const std::vector<ka::ModuleInfo> m{ka::module_info<OdomLocalizer>(), ka::module_info<Motion>()};
+  EXPECT_EQ(ka::describe_modules(m), "OdomLocalizer: Percept (previous cycle: Odom) -> Pose\nMotion: Pose -> Odom\n");
 }

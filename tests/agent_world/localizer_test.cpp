@@ -204,7 +204,15 @@ TEST(Localizer, FollowsOdometryWhileMoving) {
 TEST(WorldModel, ModuleOrderIsConsistent) {
   const auto modules = agent::WorldModel::modules();
   const auto inputs = agent::WorldModel::inputs();
-  EXPECT_NO_THROW(agent::check_module_order(modules, inputs));
+  // Alone, the world model lacks the motion layer's odometry of the previous cycle; the agent's whole
+  // pipeline has it (tests/agent).
+  try {
+    agent::check_module_order(modules, inputs);
+    ADD_FAILURE() << "no error without an Odometry provider";
+  } catch (const agent::ModuleOrderError& e) {
+    EXPECT_NE(std::string(e.what()).find("Localizer uses Odometry of the previous cycle"), std::string::npos)
+        << e.what();
+  }
   EXPECT_EQ(modules.size(), 6u);
   EXPECT_EQ(modules.front().name, "GameStateReader");
   EXPECT_EQ(modules.back().name, "PlayerTracker");

@@ -20,12 +20,20 @@ void check_module_order(std::span<const ModuleInfo> modules, std::span<const std
         throw ModuleOrderError(fmt::format("module {} provides {}, already provided by {}", m.name, p, it->second));
     }
   }
+  for (const ModuleInfo& m : modules)
+    for (std::string_view u : m.uses)
+      if (!provider.contains(u))
+        throw ModuleOrderError(fmt::format("module {} uses {} of the previous cycle, which no module provides",
+                                           m.name, u));
 }
 
 std::string describe_modules(std::span<const ModuleInfo> modules) {
   std::string out;
-  for (const ModuleInfo& m : modules)
-    out += fmt::format("{}: {} -> {}\n", m.name, fmt::join(m.requires_, ", "), fmt::join(m.provides, ", "));
+  for (const ModuleInfo& m : modules) {
+    const std::string used =
+        m.uses.empty() ? std::string() : fmt::format(" (previous cycle: {})", fmt::join(m.uses, ", "));
+    out += fmt::format("{}: {}{} -> {}\n", m.name, fmt::join(m.requires_, ", "), used, fmt::join(m.provides, ", "));
+  }
   return out;
 }
 

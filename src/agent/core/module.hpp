@@ -9,6 +9,7 @@
 //     static constexpr std::string_view kName = "BallFilter";
 //     using Requires = agent::Requires<SelfPose, VisionFrame>;
 //     using Provides = agent::Provides<BallEstimate>;
+//     using Uses = agent::Uses<>;  // optional: representations read as of the previous cycle
 //     ...
 //   };
 //
@@ -29,16 +30,26 @@ template <typename... R>
 struct Provides {
   static std::vector<std::string_view> names() { return {R::kName...}; }
 };
+template <typename... R>
+struct Uses {
+  static std::vector<std::string_view> names() { return {R::kName...}; }
+};
 
 struct ModuleInfo {
   std::string_view name;
   std::vector<std::string_view> requires_;
   std::vector<std::string_view> provides;
+  std::vector<std::string_view> uses;  // as of the previous cycle
 };
 
 template <typename M>
+concept DeclaresUses = requires { typename M::Uses; };
+
+template <typename M>
 ModuleInfo module_info() {
-  return ModuleInfo{M::kName, M::Requires::names(), M::Provides::names()};
+  ModuleInfo info{M::kName, M::Requires::names(), M::Provides::names(), {}};
+  if constexpr (DeclaresUses<M>) info.uses = M::Uses::names();
+  return info;
 }
 
 class ModuleOrderError : public std::logic_error {
@@ -47,11 +58,13 @@ class ModuleOrderError : public std::logic_error {
 };
 
 // Throws ModuleOrderError naming the module and the representation when a module requires something no
-// earlier module provides, or two modules provide the same representation. `inputs` are representations
+// earlier module provides, uses something no module provides, or two modules provide the same
+// representation. `inputs` are representations
 // the runtime itself fills before the first module (the parsed perception).
 void check_module_order(std::span<const ModuleInfo> modules, std::span<const std::string_view> inputs);
 
-// The pipeline as text, one module a line: "BallFilter: SelfPose, VisionFrame -> BallEstimate" (for
+// The pipeline as text, one module a line: "BallFilter: SelfPose, VisionFrame -> BallEstimate", with
+// "(previous cycle: Odometry)" after a module's requirements when it uses something (for
 // `kicklab agent --print-modules` and the docs).
 std::string describe_modules(std::span<const ModuleInfo> modules);
 

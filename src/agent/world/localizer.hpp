@@ -65,7 +65,8 @@ struct LocalizerObservation {
 class Localizer {
  public:
   static constexpr std::string_view kName = "Localizer";
-  using Requires = agent::Requires<GameInfo, VisionFrame, BodyState, Odometry>;
+  using Requires = agent::Requires<GameInfo, VisionFrame, BodyState>;
+  using Uses = agent::Uses<Odometry>;  // the motion layer's, computed after the world model last cycle
   using Provides = agent::Provides<SelfPose>;
 
   // `field` must outlive the localizer.

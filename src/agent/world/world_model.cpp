@@ -79,7 +79,7 @@ std::vector<ModuleInfo> WorldModel::modules() {
           module_info<Localizer>(),       module_info<BallFilter>(),    module_info<PlayerTracker>()};
 }
 
-std::vector<std::string_view> WorldModel::inputs() { return {PerceptionInput::kName, Odometry::kName}; }
+std::vector<std::string_view> WorldModel::inputs() { return {PerceptionInput::kName}; }
 
 std::string WorldModel::team_message() const {
   const Impl& m = *impl_;

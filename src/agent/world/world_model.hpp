@@ -4,12 +4,13 @@
 //   GameStateReader   Perception                          -> GameInfo
 //   BodyEstimator     Perception, GameInfo                -> BodyState      (joints, IMU, feet, fall)
 //   VisionProcessor   Perception, BodyState               -> VisionFrame    (head FK + tilt -> ground frame)
-//   Localizer         VisionFrame, BodyState, Odometry    -> SelfPose       (particle filter)
+//   Localizer         VisionFrame, BodyState (+ last cycle's Odometry) -> SelfPose (particle filter)
 //   BallFilter        VisionFrame, SelfPose, GameInfo     -> BallEstimate   (Kalman, rolling friction)
 //   PlayerTracker     VisionFrame, SelfPose, GameInfo, Perception(hear) -> Players
 // Every number (noise models, particle count, thresholds) comes from Parameters ("world.*" keys of
 // data/agent/defaults/world.toml). Random choices use the generator seeded at construction.
-// Inputs the runtime fills before the first module: Perception and Odometry (inputs()).
+// The runtime fills Perception before the first module (inputs()); the Localizer uses the motion layer's
+// Odometry of the previous cycle (core/module.hpp's Uses).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -49,7 +50,7 @@ class WorldModel {
 
   // The modules in the order they run, for checking and printing (core/module.hpp).
   static std::vector<ModuleInfo> modules();
-  // The representations the runtime provides: "Perception", "Odometry".
+  // The representations the runtime provides: "Perception".
   static std::vector<std::string_view> inputs();
 
   // This cycle's say message for teammates (team_message.hpp): our pose, fall state and ball. Empty
