@@ -64,10 +64,15 @@ class KicklabProcess {
     if (out_) std::fclose(out_);
     ::close(err_fd_);
   }
+  // The next line the command prints itself, skipping log lines ("[2026-...] [info] ..."): a build without
+  // the viewer page logs one about it between the port lines.
   std::string next_line() {
     char line[512] = {};
-    if (!std::fgets(line, sizeof line, out_)) return "";
-    std::string s(line);
+    std::string s;
+    do {
+      if (!std::fgets(line, sizeof line, out_)) return "";
+      s = line;
+    } while (s.starts_with("[20"));
     if (!s.empty() && s.back() == '\n') s.pop_back();
     return s;
   }
