@@ -20,6 +20,8 @@
 #include <thread>
 #include <vector>
 
+#include "run_command.hpp"
+
 extern char** environ;
 
 namespace kicklab::agent_test {
@@ -104,15 +106,8 @@ struct ShellResult {
 };
 
 inline ShellResult shell(const std::string& command) {
-  ShellResult r;
-  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const auto r = kicklab::testing::run_command(command + " 2>&1");
+  return ShellResult{r.status, r.out};
 }
 
 inline std::string quoted(const std::string& s) {

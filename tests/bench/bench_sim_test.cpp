@@ -10,27 +10,13 @@
 #include <string>
 
 #include "bench/scenarios/sim_scenario.hpp"
+#include "run_command.hpp"
 #include "shared_dir.hpp"
 
 namespace kicklab::bench {
 namespace {
 
-struct CommandOutput {
-  std::string out;
-  int status = -1;
-};
-
-CommandOutput run_command(const std::string& command) {
-  CommandOutput r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using kicklab::testing::run_command;
 
 std::string kicklab_binary() { return (kicklab::testing::binary_dir() / "kicklab").string(); }
 

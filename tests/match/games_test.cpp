@@ -2,6 +2,7 @@
 // script that answers `match ... --seed S --json` with a prepared result, so spawning, parallelism, failures
 // and seed order are tested on their own), and `kicklab match --games 4 --jobs 2` end to end against the
 // same seeds played one by one.
+#include "run_command.hpp"
 #include "temp_file.hpp"
 #include "match/games.hpp"
 
@@ -239,22 +240,10 @@ TEST(RunGames, MissingExecutableFailsEveryGameWithoutThrowing) {
 
 // --- end to end ----------------------------------------------------------------------------------------
 
-struct CommandRun {
-  int status = -1;
-  std::string out;
-};
+using kicklab::testing::CommandOutput;
+using kicklab::testing::run_command;
 
-CommandRun run_command(const std::string& cmd) {
-  CommandRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
-  r.status = ::pclose(p);
-  return r;
-}
-
-bool exited_ok(const CommandRun& r) { return WIFEXITED(r.status) && WEXITSTATUS(r.status) == 0; }
+bool exited_ok(const CommandOutput& r) { return r.status == 0; }
 
 std::string read_bytes(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -269,7 +258,7 @@ TEST(KicklabMatchGames, FourGamesOnTwoJobsMatchTheSameSeedsPlayedOneByOne) {
   fs::create_directories(dir);
   // Halves of 2 s keep the test short: the score rules (kick-offs, GameOver) are the same as in 300 s.
   const std::string common = binary.string() + " match --left stand --right stand --half-time 2";
-  const CommandRun many = run_command(common + " --games 4 --jobs 2 --seed 10 --json --replay " +
+  const CommandOutput many = run_command(common + " --games 4 --jobs 2 --seed 10 --json --replay " +
                                       (dir / "many").string() + " 2>&1");
   ASSERT_TRUE(exited_ok(many)) << many.out;
   const auto j = nlohmann::json::parse(many.out.substr(many.out.find('{')));
@@ -280,7 +269,7 @@ TEST(KicklabMatchGames, FourGamesOnTwoJobsMatchTheSameSeedsPlayedOneByOne) {
   for (int i = 0; i < 4; ++i) {
     const int seed = 10 + i;
     const fs::path replay = dir / ("single-" + std::to_string(seed) + ".log.gz");
-    const CommandRun one =
+    const CommandOutput one =
         run_command(common + " --seed " + std::to_string(seed) + " --json --replay " + replay.string());
     ASSERT_TRUE(exited_ok(one)) << one.out;
     const auto r = match::match_result_from_json(nlohmann::json::parse(one.out));

@@ -23,6 +23,7 @@
 #include "match/player_processes.hpp"
 #include "referee/play_mode.hpp"
 #include "shared_dir.hpp"
+#include "run_command.hpp"
 #include "temp_file.hpp"
 
 namespace {
@@ -93,16 +94,9 @@ struct ProcessOutput {
 
 // Runs the kicklab binary with `args` (shell syntax), stdout and stderr together.
 ProcessOutput kicklab(const std::string& args) {
-  ProcessOutput r;
-  const std::string cmd = (kicklab::testing::binary_dir() / "kicklab").string() + " " + args + " 2>&1";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  const auto r = kicklab::testing::run_command((kicklab::testing::binary_dir() / "kicklab").string() + " " + args +
+                                               " 2>&1");
+  return ProcessOutput{r.status, r.out};
 }
 
 // The JSON object printed on the last line that starts with '{'.
