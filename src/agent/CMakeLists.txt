@@ -3,6 +3,7 @@
 add_subdirectory(core)
 add_subdirectory(world)
 add_subdirectory(motion)
+add_subdirectory(motion/walk)
 add_subdirectory(behavior)
 # The runtime: Agent (perception string in, action string out) and its TCP client (standalone asio, as the
 # server uses).

@@ -1,0 +1,1 @@
+kicklab_test(agent_walk DEPS kicklab_agent_walk)
