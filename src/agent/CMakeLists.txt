@@ -2,8 +2,8 @@
 # that wires them and speaks the protocol). The agent never includes the simulator (tests/layering).
 add_subdirectory(core)
 add_subdirectory(world)
-add_subdirectory(motion)
 add_subdirectory(motion/walk)
+add_subdirectory(motion)
 add_subdirectory(behavior)
 # The runtime: Agent (perception string in, action string out) and its TCP client (standalone asio, as the
 # server uses).

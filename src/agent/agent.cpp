@@ -13,6 +13,7 @@
 #include "agent/behavior/formation.hpp"
 #include "agent/motion/motion_manager.hpp"
 #include "agent/motion/skill.hpp"
+#include "agent/motion/walk/walk_sets.hpp"
 #include "agent/world/field_model.hpp"
 #include "agent/world/world_model.hpp"
 #include "protocol/parse_error.hpp"
@@ -71,7 +72,7 @@ struct Agent::Impl {
         skills(load_skills(model, params, c.data_dir)),
         world(model, params, field, c.team, c.seed),
         behavior(load_default_kickoff_formation(c.data_dir), params, skills, c.unum),
-        motion(model, params, skills) {}
+        motion(model, params, skills, walk::load_walk_sets(c.robot_type, c.data_dir, c.walk_files)) {}
 
   Parameters params;
   robot::RobotModel model;
@@ -150,6 +151,7 @@ const WorldModel& Agent::world() const { return impl_->world; }
 const MotionManager& Agent::motion() const { return impl_->motion; }
 const Parameters& Agent::parameters() const { return impl_->params; }
 const BasicPlayer& Agent::behavior() const { return impl_->behavior; }
+void Agent::set_task(std::unique_ptr<Behavior> task) { impl_->behavior.set_task(std::move(task)); }
 
 std::string Agent::describe_modules() const {
   const std::vector<ModuleInfo> modules = pipeline();

@@ -23,12 +23,15 @@ namespace kicklab::agent {
 class WorldModel;
 class MotionManager;
 class BasicPlayer;
+class Behavior;
 
 struct AgentConfig {
   std::string team = "kicklab";
   int unum = 0;          // 0: the server picks
   int robot_type = 0;    // 0..4 (nao_hetero.rsg)
   std::vector<std::filesystem::path> param_files;  // overlays after the defaults (core/parameters.hpp)
+  // Walk parameter layers applied last to every walk set (motion/walk/walk_sets.hpp), e.g. an optimizer's.
+  std::vector<std::filesystem::path> walk_files;
   std::filesystem::path data_dir;                  // KICKLAB_DATA_DIR when empty
   std::uint64_t seed = 0;                          // the world model's random choices
   bool sync = true;                                // append (syn) to every reply (harmless in real time)
@@ -53,6 +56,8 @@ class Agent {
   const MotionManager& motion() const;
   const Parameters& parameters() const;
   const BasicPlayer& behavior() const;
+  // The behaviour the player runs while upright (BasicPlayer::set_task): a walk course, goToTarget, ...
+  void set_task(std::unique_ptr<Behavior> task);
   const AgentConfig& config() const { return config_; }
   std::uint64_t cycles() const { return cycles_; }
   std::uint64_t faults() const { return faults_; }

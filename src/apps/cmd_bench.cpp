@@ -345,6 +345,8 @@ void register_bench_command(CLI::App& app) {
     }
   });
 
+  register_bench_walk_command(*bench);
+
   auto ag = std::make_shared<BenchAgentArgs>();
   CLI::App* agent = bench->add_subcommand(
       "agent", "the agent's figures: localization and ball error with vision noise, get-up success and time");

@@ -2,6 +2,7 @@
 // height steady, feet on the ground) while the head scans; a skill plays to its end before the stand
 // returns.
 #include "agent/motion/motion_manager.hpp"
+#include "agent/motion/walk/walk_sets.hpp"
 
 #include <gtest/gtest.h>
 
@@ -33,7 +34,7 @@ class Stand : public ::testing::TestWithParam<int> {};
 TEST_P(Stand, EveryTypeHoldsTheCrouchFor10Seconds) {
   const int type = GetParam();
   Robot r(type);
-  MotionManager motion(r.model, r.params, r.skills);
+  MotionManager motion(r.model, r.params, r.skills, walk::load_walk_sets(0));
   MotionRequest request;  // Stand, head scanning
   motion_test::MotionScene scene(r.model, [&](const BodyState& body, const GameInfo& game) {
     motion.update(request, body, game);
@@ -103,7 +104,7 @@ ENDSTATE
 ENDSKILL
 )",
                      "wave.skl");
-  MotionManager motion(r.model, r.params, r.skills);
+  MotionManager motion(r.model, r.params, r.skills, walk::load_walk_sets(0));
   MotionRequest request;
   int cycle = 0;
   std::vector<std::string> playing;
@@ -139,7 +140,7 @@ ENDSKILL
 
 TEST(MotionManager, HeldHeadAnglesAndZeroOdometry) {
   Robot r(1);
-  MotionManager motion(r.model, r.params, r.skills);
+  MotionManager motion(r.model, r.params, r.skills, walk::load_walk_sets(0));
   MotionRequest request;
   request.head_scan = false;
   request.head_yaw = 0.5;
@@ -168,7 +169,7 @@ TEST(MotionManager, ASkillIsNotCutShortButTheStandGivesWayAtOnce) {
       "STARTSKILL a\nSTARTSTATE\nsettar lle3 10 end\nwait 0.1 end\nENDSTATE\nENDSKILL\n"
       "STARTSKILL b\nSTARTSTATE\nsettar lle3 20 end\nwait 0.1 end\nENDSTATE\nENDSKILL\n",
       "ab.skl");
-  MotionManager motion(r.model, r.params, r.skills);
+  MotionManager motion(r.model, r.params, r.skills, walk::load_walk_sets(0));
   BodyState body;
   body.joint_angles.assign(r.model.joints.size(), 0.0);
   GameInfo game;
@@ -209,7 +210,7 @@ TEST(MotionManager, MissingStandSkillIsAnErrorAtConstruction) {
   const robot::RobotModel model = robot::load_nao(0);
   const Parameters params = load_agent_parameters(0);
   SkillLibrary empty(model, params);
-  EXPECT_THROW(MotionManager(model, params, empty), SkillError);
+  EXPECT_THROW(MotionManager(model, params, empty, walk::load_walk_sets(0)), SkillError);
 }
 
 }  // namespace

@@ -63,6 +63,13 @@ bool BasicPlayer::execute(const BehaviorInput& in, BehaviorOutput& out) {
     out.motion.skill = getting_up_;
     return false;
   }
+  if (task_ && task_->is_ready(in)) {
+    BehaviorOutput decided;  // the task decides motion and speech; beaming stays ours
+    task_->execute(in, decided);
+    out.motion = std::move(decided.motion);
+    out.say = std::move(decided.say);
+    return false;
+  }
   out.motion.kind = MotionRequest::Kind::Stand;
   out.motion.head_scan = true;
   return false;

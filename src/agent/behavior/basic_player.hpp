@@ -5,7 +5,10 @@
 //   - stands (the crouched posture of the "stand" skill) and scans with its head for localization;
 //   - gets up when it has been lying for behavior.getup_delay_s: "getup_front" / "getup_back", and from
 //     the side "getup_side" when the skill library has it, else "getup_back" (the back get-up starts with
-//     rolling onto the back). A get-up is played to its end before anything else is asked.
+//     rolling onto the back). A get-up is played to its end before anything else is asked;
+//   - otherwise runs its task, a behaviour given by the runtime (a walk course, goToTarget, team play
+//     later), when there is one and it is ready; else it stands.
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -41,6 +44,9 @@ class BasicPlayer : public Behavior {
   // The get-up being played ("" when none): for reports and tests.
   std::string_view getting_up() const { return getting_up_; }
   int beams() const { return beams_; }
+  // The behaviour run while upright (nullptr: stand and scan).
+  void set_task(std::unique_ptr<Behavior> task) { task_ = std::move(task); }
+  Behavior* task() const { return task_.get(); }
 
  private:
   KickoffFormation formation_;
@@ -51,6 +57,7 @@ class BasicPlayer : public Behavior {
   bool beamed_in_mode_ = false;
   std::string getting_up_;
   int beams_ = 0;
+  std::unique_ptr<Behavior> task_;
 };
 
 }  // namespace kicklab::agent

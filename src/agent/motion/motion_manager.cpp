@@ -23,10 +23,11 @@ bool sets_joints(const Skill& skill, std::size_t a, std::size_t b) {
 }  // namespace
 
 MotionManager::MotionManager(const robot::RobotModel& model, const Parameters& params,
-                             const SkillLibrary& skills)
+                             const SkillLibrary& skills, walk::WalkSets walk_sets)
     : model_(model),
       skills_(skills),
       controller_(model, params),
+      walker_(model, params, std::move(walk_sets)),
       head_yaw_(model.joint_by_effector("he1")),
       head_pitch_(model.joint_by_effector("he2")) {
   request_.resize(model.joints.size());
@@ -37,6 +38,7 @@ MotionManager::MotionManager(const robot::RobotModel& model, const Parameters& p
     throw ParameterError("motion.head_scan.period_s must be positive (" +
                          params.origin("motion.head_scan.period_s") + ")");
   }
+  walk_cooldown_ = params.get("motion.walk_cooldown_s");
   skills_.get(kStandSkill);  // fails now, naming the known skills, rather than at the first Stand request
 }
 
@@ -58,6 +60,12 @@ void MotionManager::update(const MotionRequest& request, const BodyState& body, 
   angles_.assign(model_.joints.size(), 0.0);
   std::copy_n(body.joint_angles.begin(), std::min(body.joint_angles.size(), angles_.size()), angles_.begin());
   const double dt = game.dt;
+  odometry_ = Odometry{};  // standing and skills move the torso on the spot
+  if (update_walk(request, body, dt)) {
+    if (!skill_sets_head_) head(request, dt);
+    velocities_ = controller_.control(request_, angles_, dt);
+    return;
+  }
 
   // The stand (playing or held) gives way to any skill at once; other skills play to their end.
   const bool interruptible = standing_ || player_.current() == nullptr || player_.is_ready();
@@ -78,7 +86,45 @@ void MotionManager::update(const MotionRequest& request, const BodyState& body, 
   if (!skill_sets_head_) head(request, dt);
 
   velocities_ = controller_.control(request_, angles_, dt);
-  odometry_ = Odometry{};  // no walk yet: standing and skills move the torso on the spot
+}
+
+bool MotionManager::update_walk(const MotionRequest& request, const BodyState& body, double dt) {
+  const bool wants_walk = request.kind == MotionRequest::Kind::Walk;
+  if (!walking_) {
+    // A walk starts from the stand (playing or held) or when no skill runs; other skills finish first.
+    const bool interruptible = standing_ || player_.current() == nullptr || player_.is_ready();
+    if (!wants_walk || !interruptible) return false;
+    walking_ = true;
+    standing_ = false;
+    skill_sets_head_ = false;
+    player_.stop();
+    playing_.clear();
+    walker_.reset();
+    controller_.reset();
+    standstill_time_ = 0.0;
+  }
+  if (!wants_walk && body.fall != FallState::Upright) {
+    walking_ = false;  // fallen: the get-up (or whatever is asked) takes over at once
+    walker_.reset();
+    return false;
+  }
+  // Anything but a walk stops the walk first: the step ends, then the cool-down at the standstill.
+  WalkCommand command = wants_walk ? request.walk : WalkCommand{};
+  command.set = wants_walk ? request.walk.set : std::string(walker_.set());
+  if (!wants_walk) {
+    command.forward = command.side = command.turn = 0.0;
+  }
+  walker_.update(command, body, dt, request_);
+  odometry_ = walker_.odometry();
+  if (wants_walk || walker_.walking()) {
+    standstill_time_ = 0.0;
+    return true;
+  }
+  standstill_time_ += dt;
+  if (standstill_time_ < walk_cooldown_) return true;
+  walking_ = false;
+  walker_.reset();
+  return false;
 }
 
 void MotionManager::head(const MotionRequest& request, double dt) {

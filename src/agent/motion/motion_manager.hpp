@@ -7,6 +7,10 @@
 //          a skill still asked for when it ends starts again (a get-up retried). Asking for the skill
 //          "stand" is asking for Stand. A skill starts from the measured angles with the PID state
 //          cleared; its first keyframe's wait counts from the next cycle.
+//   Walk: the walk engine (walk_controller.hpp) toward the command, from the stand or the walk's own
+//         standstill at once; any other request while walking first stops the walk (the step in progress
+//         ends, then motion.walk_cooldown_s at the walk's standstill, the release's 0.5 s), except that a
+//         fall always wins at once (the get-up). A skill started from the walk leaves the walk standing.
 //   head: scanning (amplitude and period from "motion.head_scan.*" parameters) or held angles, unless
 //         the playing skill sets head targets itself.
 // Joint targets then go through the JointController (PID, joint_control.hpp).
@@ -22,6 +26,7 @@
 #include "agent/motion/motion_request.hpp"
 #include "agent/motion/skill.hpp"
 #include "agent/motion/skill_player.hpp"
+#include "agent/motion/walk_controller.hpp"
 #include "agent/world/representations.hpp"
 #include "robot/model.hpp"
 
@@ -35,7 +40,8 @@ class MotionManager {
 
   // `model` and `skills` must outlive the manager. Throws SkillError when `skills` has no "stand" and
   // ParameterError for a missing or non-positive motion.head_scan parameter.
-  MotionManager(const robot::RobotModel& model, const Parameters& params, const SkillLibrary& skills);
+  MotionManager(const robot::RobotModel& model, const Parameters& params, const SkillLibrary& skills,
+                walk::WalkSets walk_sets);
   void update(const MotionRequest& request, const BodyState& body, const GameInfo& game);
 
   const JointRequest& joints() const { return request_; }
@@ -44,15 +50,24 @@ class MotionManager {
   // The skill being played ("" when none), and whether it is still running.
   std::string_view playing() const;
   bool busy() const { return !player_.is_ready(); }
+  // Walking: stepping or in the walk's standstill before the stand takes over.
+  bool walking() const { return walking_; }
+  const WalkController& walk() const { return walker_; }
 
  private:
   void start(std::string_view name, const std::vector<double>& angles);
   void head(const MotionRequest& request, double dt);
+  // The walk's turn: true when it produced this cycle's targets (walking, or stopping before the stand).
+  bool update_walk(const MotionRequest& request, const BodyState& body, double dt);
 
   const robot::RobotModel& model_;
   const SkillLibrary& skills_;
   JointController controller_;
   SkillPlayer player_;
+  WalkController walker_;
+  bool walking_ = false;
+  double standstill_time_ = 0.0;  // s the stopping walk has stood still
+  double walk_cooldown_ = 0.0;    // s
   JointRequest request_;
   std::vector<double> angles_;  // this cycle's joint angles, model order
   std::vector<double> velocities_;

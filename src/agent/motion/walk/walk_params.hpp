@@ -40,6 +40,9 @@ struct WalkParams {
   double pid_arm_x = 0.0;
   double pid_arm_y = 0.0;
   double foot_separation = 0.0;  // m, lateral distance between the feet when standing
+  // kicklab's addition: multiplies the leg and arm joint PID gains while walking (1 = the joint
+  // controller's own gains; the release's walk ran at its fixed P).
+  double joint_scale = 0.0;
 };
 
 // A parameter file is wrong or the set is incomplete or undefined: names the file (where one is to blame)
@@ -60,5 +63,8 @@ std::filesystem::path walk_params_file(const std::string& name);
 // phase_length <= 0, fraction_moving <= 0, fraction_in_air <= 0, equal COM error limits). `origin` says
 // where the values came from, for the message.
 void validate_walk_params(const WalkParams& params, const std::string& origin);
+
+// (1 - w) * a + w * b for every parameter: the smooth hand-over between two sets.
+WalkParams blend_walk_params(const WalkParams& a, const WalkParams& b, double w);
 
 }  // namespace kicklab::agent::walk
