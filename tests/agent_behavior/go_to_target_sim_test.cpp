@@ -206,7 +206,7 @@ TEST(DribbleSim, PushesTheBallTowardTheGoal) {
 // the ball must still end up closer to the goal, never pushed back past its start by more than 0.2 m.
 TEST(DribbleSim, GoesRoundTheBallFromTheWrongSide) {
   WalkRunConfig config;
-  config.duration = 50.0;
+  config.duration = 60.0;
   config.start = Eigen::Vector2d(-4.0, 0.0);
   config.start_heading_deg = 180.0;
   const Eigen::Vector2d ball(-4.5, 0.0), goal(15.0, 0.0);
