@@ -270,6 +270,27 @@ TEST(GoToTargetBehavior, StopAsksStandThenReportsDone) {
   }
   EXPECT_TRUE(is_stop(out.motion));
   EXPECT_NEAR((cycles + 1) * s.game.dt, settle, s.game.dt + 1e-9);
+  // Braking from a walk: the command ramps down to zero over brake_time, then the stop, then done.
+  const StopParams sp = StopParams::from(params);
+  WalkCommand walking;
+  walking.forward = 1.0;
+  walking.turn = -0.4;
+  stop.brake_from(walking);
+  double last_forward = 2.0;
+  int braking = 0;
+  cycles = 0;
+  while (!stop.execute(s.input(), out)) {
+    ++cycles;
+    ASSERT_LT(cycles, 1000);
+    if (is_stop(out.motion)) continue;
+    ++braking;
+    EXPECT_EQ(out.motion.kind, MotionRequest::Kind::Walk);
+    EXPECT_LT(out.motion.walk.forward, last_forward);
+    EXPECT_NEAR(out.motion.walk.turn, -0.4 * out.motion.walk.forward, 1e-12);
+    last_forward = out.motion.walk.forward;
+  }
+  EXPECT_NEAR(braking * s.game.dt, sp.brake_time, s.game.dt + 1e-9);
+  EXPECT_NEAR((cycles + 1) * s.game.dt, sp.brake_time + sp.settle_time, s.game.dt + 1e-9);
   // Either form on request.
   StopParams skill = StopParams::from(params);
   skill.walk_standstill = false;

@@ -124,8 +124,8 @@ TEST(GoToTargetSim, StaysAtTheTargetOnceArrived) {
   std::printf("stays: arrived after %.1f s, drift over the last 3 s %.3f m\n", *r.done.first_done, drift);
 }
 
-// Stop from walking: a course of GoToTarget toward a far target, interrupted by Stop after 6 s; the robot
-// comes to rest without falling and the Stop reports done.
+// Stop from walking: GoToTarget toward a far target, interrupted by Stop (braking from the walk's last
+// command) after 6 s; the robot comes to rest without falling and the Stop reports done.
 class WalkThenStop : public agent::Behavior {
  public:
   WalkThenStop(const agent::Parameters& params, const std::vector<std::string>& sets, double walk_time,
@@ -139,6 +139,7 @@ class WalkThenStop : public agent::Behavior {
     bool done = false;
     if (record_->time < walk_time_) {
       go_.execute(in, out);
+      stop_.brake_from(out.motion.walk);
     } else {
       done = stop_.execute(in, out);
       if (done && !record_->first_done) record_->first_done = record_->time;
@@ -169,7 +170,7 @@ TEST(GoToTargetSim, StopsFromWalking) {
   const double walked = forward_distance(run, 0.0, kWalk);
   EXPECT_GT(walked, 0.2) << "did not walk before the stop";  // 0.033 m/s: generous
   ASSERT_TRUE(record->first_done.has_value());
-  // At rest 1.5 s after Stop reported done: the torso moves less than 2 cm over the last second.
+  // At rest after Stop reported done: the torso moves less than 2 cm over the last second.
   const double rest = (run.track.back().position - run.track[run.track.size() - 51].position).norm();
   EXPECT_LT(rest, 0.02);
   std::printf(

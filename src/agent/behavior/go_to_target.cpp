@@ -201,6 +201,11 @@ bool GoToTarget::execute(const BehaviorInput& in, BehaviorOutput& out) {
 
 StopParams StopParams::from(const Parameters& params) {
   StopParams p;
+  p.brake_time = params.get("behavior.stop.brake_time_s");
+  if (!(p.brake_time >= 0.0)) {
+    throw ParameterError("behavior.stop.brake_time_s must not be negative (" +
+                         params.origin("behavior.stop.brake_time_s") + ")");
+  }
   p.settle_time = positive(params, "behavior.stop.settle_time_s");
   p.walk_standstill = params.get("behavior.stop.walk_standstill") != 0.0;
   return p;
@@ -215,9 +220,18 @@ MotionRequest stop_request(const StopParams& p) {
 }
 
 bool Stop::execute(const BehaviorInput& in, BehaviorOutput& out) {
+  const double brake = from_.stopped() ? 0.0 : params_.brake_time;
   out.motion = stop_request(params_);
+  if (elapsed_ < brake) {
+    const double left = 1.0 - elapsed_ / brake;
+    out.motion.kind = MotionRequest::Kind::Walk;
+    out.motion.walk = from_;
+    out.motion.walk.forward *= left;
+    out.motion.walk.side *= left;
+    out.motion.walk.turn *= left;
+  }
   elapsed_ += in.game.dt;
-  return elapsed_ >= params_.settle_time;
+  return elapsed_ >= brake + params_.settle_time;
 }
 
 }  // namespace kicklab::agent

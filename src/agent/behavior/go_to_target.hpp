@@ -80,6 +80,7 @@ std::string choose_walk_set(double bearing, double distance, std::optional<doubl
 
 // [behavior.stop]: what a stop asks for and how long it takes before it reports done.
 struct StopParams {
+  double brake_time = 0.0;      // s over which a walk being stopped is ramped down to zero first
   double settle_time = 0.0;     // s: the step in progress ends, then the walk's cool-down
   bool walk_standstill = true;  // the walk's own standstill (a zero walk) instead of the stand skill
   static StopParams from(const Parameters& params);
@@ -122,8 +123,9 @@ class GoToTarget : public Behavior {
   bool holding_heading_ = false;   // reached the final heading; corrected again only beyond resume_heading
 };
 
-// stop() from any gait: asks stop_request and reports done once it has asked for settle_time.
-// BehaviorInput does not say whether the walk has stopped, hence a time.
+// stop() from any gait: when told the walk it stops (brake_from), ramps that command down to zero over
+// brake_time (a sudden zero from full speed is the hardest stop for the walk), then asks stop_request;
+// reports done settle_time after that. BehaviorInput does not say whether the walk has stopped, hence times.
 class Stop : public Behavior {
  public:
   static constexpr std::string_view kName = "Stop";
@@ -132,10 +134,16 @@ class Stop : public Behavior {
   std::string_view name() const override { return kName; }
   bool is_ready(const BehaviorInput&) const override { return true; }
   bool execute(const BehaviorInput& in, BehaviorOutput& out) override;
-  void restart() { elapsed_ = 0.0; }
+  // Starts over, braking from `walking` (a stopped command: no braking).
+  void brake_from(const WalkCommand& walking) {
+    from_ = walking;
+    elapsed_ = 0.0;
+  }
+  void restart() { brake_from(WalkCommand{}); }
 
  private:
   StopParams params_;
+  WalkCommand from_;
   double elapsed_ = 0.0;
 };
 
