@@ -28,13 +28,18 @@ TEST(DribbleGeometry, BehindAndDetour) {
   EXPECT_TRUE(behind_ball({-0.3, 0.0}, ball, target, 0.1));
   EXPECT_FALSE(behind_ball({-0.05, 0.0}, ball, target, 0.1));
   EXPECT_FALSE(behind_ball({0.5, 0.2}, ball, target, 0.1));
-  // On the target's side, to the left of the line: the detour point is left of and behind the ball.
-  const Eigen::Vector2d left = detour_point({0.5, 0.2}, ball, target, 0.35);
+  // On the target's side, to the left of the line: first level with the ball beside it (the straight line
+  // behind it would graze the ball), then from there (no longer ahead) left of and behind it.
+  const Eigen::Vector2d beside = detour_point({0.5, 0.2}, ball, target, 0.35);
+  EXPECT_NEAR(beside.x(), 0.0, 1e-12);
+  EXPECT_NEAR(beside.y(), 0.35, 1e-12);
+  const Eigen::Vector2d left = detour_point(beside, ball, target, 0.35);
   EXPECT_NEAR(left.x(), -0.35, 1e-12);
   EXPECT_NEAR(left.y(), 0.35, 1e-12);
   EXPECT_TRUE(behind_ball(left, ball, target, 0.1));
   const Eigen::Vector2d right = detour_point({0.5, -0.2}, ball, target, 0.35);
   EXPECT_NEAR(right.y(), -0.35, 1e-12);
+  EXPECT_NEAR(right.x(), 0.0, 1e-12);
 }
 
 TEST(DribbleGeometry, PushHoldsOnlyWithTheBallInFront) {

@@ -210,6 +210,9 @@ TEST(DribbleSim, GoesRoundTheBallFromTheWrongSide) {
   config.duration = 60.0;
   config.start = Eigen::Vector2d(-4.0, 0.0);
   config.start_heading_deg = 180.0;
+  // Time to find itself after the trainer's move (a kidnap for the localizer): with a wrong belief the
+  // first steps toward the detour point go anywhere, the ball 0.5 m ahead included.
+  config.settle_time = 4.0;
   const Eigen::Vector2d ball(-4.5, 0.0), goal(15.0, 0.0);
   const agent::Parameters params = behavior_parameters(0);
   const std::vector<std::string> sets = walk_set_names(0);

@@ -89,3 +89,18 @@ TEST(Parameters, TheRepositoryDefaultsLoadForEveryRobotType) {
     EXPECT_GT(p.all().size(), 0u) << "type " << type;
   }
 }
+
+TEST(Parameters, CheckedGettersNameTheKeyTheValueAndTheFile) {
+  ka::Parameters p;
+  p.declare_text("gain = 0.5\nzero = 0\nbig = 1.5\n", "base.toml");
+  EXPECT_DOUBLE_EQ(p.get_positive("gain"), 0.5);
+  EXPECT_DOUBLE_EQ(p.get_fraction("gain"), 0.5);
+  EXPECT_DOUBLE_EQ(p.get_fraction("zero"), 0.0);
+  const std::string not_positive = error_of([&] { p.get_positive("zero"); });
+  EXPECT_NE(not_positive.find("zero must be positive, is 0"), std::string::npos) << not_positive;
+  EXPECT_NE(not_positive.find("base.toml"), std::string::npos) << not_positive;
+  p.overlay_text("big = 2.5\n", "user.toml");
+  const std::string not_fraction = error_of([&] { p.get_fraction("big"); });
+  EXPECT_NE(not_fraction.find("big must be in [0, 1], is 2.5"), std::string::npos) << not_fraction;
+  EXPECT_NE(not_fraction.find("user.toml"), std::string::npos) << not_fraction;
+}

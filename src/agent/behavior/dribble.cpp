@@ -12,15 +12,6 @@ namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
-double positive(const Parameters& params, const std::string& name) {
-  const double v = params.get(name);
-  if (!(v > 0.0)) {
-    throw ParameterError(name + " must be positive, is " + std::to_string(v) + " (" + params.origin(name) +
-                         ")");
-  }
-  return v;
-}
-
 double heading_of(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
 
 }  // namespace
@@ -28,18 +19,18 @@ double heading_of(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
 DribbleParams DribbleParams::from(const Parameters& params) {
   const std::string s = "behavior.dribble.";
   DribbleParams p;
-  p.behind_distance = positive(params, s + "behind_distance_m");
-  p.detour_distance = positive(params, s + "detour_distance_m");
-  p.behind_margin = positive(params, s + "behind_margin_m");
-  p.start_distance = positive(params, s + "start_distance_m");
-  p.start_heading = positive(params, s + "start_heading_deg") * kRadPerDeg;
-  p.keep_lateral = positive(params, s + "keep_lateral_m");
-  p.keep_heading = positive(params, s + "keep_heading_deg") * kRadPerDeg;
-  p.lose_distance = positive(params, s + "lose_distance_m");
-  p.push_through = positive(params, s + "push_through_m");
-  p.push_speed = positive(params, s + "push_speed");
-  p.retarget_distance = positive(params, s + "retarget_distance_m");
-  p.done_distance = positive(params, s + "done_distance_m");
+  p.behind_distance = params.get_positive(s + "behind_distance_m");
+  p.detour_distance = params.get_positive(s + "detour_distance_m");
+  p.behind_margin = params.get_positive(s + "behind_margin_m");
+  p.start_distance = params.get_positive(s + "start_distance_m");
+  p.start_heading = params.get_positive(s + "start_heading_deg") * kRadPerDeg;
+  p.keep_lateral = params.get_positive(s + "keep_lateral_m");
+  p.keep_heading = params.get_positive(s + "keep_heading_deg") * kRadPerDeg;
+  p.lose_distance = params.get_positive(s + "lose_distance_m");
+  p.push_through = params.get_positive(s + "push_through_m");
+  p.push_speed = params.get_positive(s + "push_speed");
+  p.retarget_distance = params.get_positive(s + "retarget_distance_m");
+  p.done_distance = params.get_positive(s + "done_distance_m");
   p.head_pitch = params.get(s + "head_pitch_deg") * kRadPerDeg;
   // At the approach and detour points the robot must count as behind the ball, or it would detour forever.
   if (p.behind_margin >= p.behind_distance || p.behind_margin >= p.detour_distance) {
@@ -73,6 +64,9 @@ Eigen::Vector2d detour_point(const Eigen::Vector2d& self, const Eigen::Vector2d&
   const Eigen::Vector2d u = dribble_direction(ball, target);
   const Eigen::Vector2d left(-u.y(), u.x());
   const double side = (self - ball).dot(left) >= 0.0 ? 1.0 : -1.0;
+  // From ahead of the ball (its target side), first level with it beside it: the straight line to the
+  // point behind would pass the ball closer than the clearance and a fast walk would kick it back.
+  if ((self - ball).dot(u) > 0.0) return ball + side * clearance * left;
   // Beside the ball and level with the approach point's line, so from there the approach is a side step
   // that never crosses the ball.
   return ball + side * clearance * left - clearance * u;

@@ -41,7 +41,8 @@ Eigen::Vector2d approach_point(const Eigen::Vector2d& ball, const Eigen::Vector2
 // Whether `self` is behind the ball (at least `margin` behind it along the dribble direction).
 bool behind_ball(const Eigen::Vector2d& self, const Eigen::Vector2d& ball, const Eigen::Vector2d& target,
                  double margin);
-// The detour point beside the ball on the robot's side of the dribble line (left of it when on the line).
+// The detour point beside the ball on the robot's side of the dribble line (left of it when on the line):
+// level with the ball while the robot is ahead of it, then beside and behind it.
 Eigen::Vector2d detour_point(const Eigen::Vector2d& self, const Eigen::Vector2d& ball,
                              const Eigen::Vector2d& target, double clearance);
 // Whether a push in progress still has the ball in front: `ball_in_ground` (x right, y forward),

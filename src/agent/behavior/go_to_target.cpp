@@ -12,24 +12,6 @@ namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
-double positive(const Parameters& params, const std::string& name) {
-  const double v = params.get(name);
-  if (!(v > 0.0)) {
-    throw ParameterError(name + " must be positive, is " + std::to_string(v) + " (" + params.origin(name) +
-                         ")");
-  }
-  return v;
-}
-
-double fraction(const Parameters& params, const std::string& name) {
-  const double v = params.get(name);
-  if (!(v >= 0.0 && v <= 1.0)) {
-    throw ParameterError(name + " must be in [0, 1], is " + std::to_string(v) + " (" + params.origin(name) +
-                         ")");
-  }
-  return v;
-}
-
 bool has_set(const std::vector<std::string>& sets, std::string_view name) {
   return std::find(sets.begin(), sets.end(), name) != sets.end();
 }
@@ -39,21 +21,21 @@ bool has_set(const std::vector<std::string>& sets, std::string_view name) {
 GoToTargetParams GoToTargetParams::from(const Parameters& params) {
   const std::string s = "behavior.go_to_target.";
   GoToTargetParams p;
-  p.side_to_forward_ratio = positive(params, s + "side_to_forward_ratio");
-  p.turn_gain = positive(params, s + "turn_gain");
-  p.min_turn = fraction(params, s + "min_turn");
-  p.max_turn = positive(params, s + "max_turn");
-  p.turn_slow_down = fraction(params, s + "turn_slow_down");
-  p.near_distance = positive(params, s + "near_distance_m");
-  p.far_distance = positive(params, s + "far_distance_m");
-  p.slow_down_distance = positive(params, s + "slow_down_distance_m");
-  p.min_speed = fraction(params, s + "min_speed");
-  p.position_tolerance = positive(params, s + "position_tolerance_m");
-  p.heading_tolerance = positive(params, s + "heading_tolerance_deg") * kRadPerDeg;
-  p.resume_distance = positive(params, s + "resume_distance_m");
-  p.resume_heading = positive(params, s + "resume_heading_deg") * kRadPerDeg;
-  p.sprint_bearing = positive(params, s + "sprint_bearing_deg") * kRadPerDeg;
-  p.positioning_ball_distance = positive(params, s + "positioning_ball_distance_m");
+  p.side_to_forward_ratio = params.get_positive(s + "side_to_forward_ratio");
+  p.turn_gain = params.get_positive(s + "turn_gain");
+  p.min_turn = params.get_fraction(s + "min_turn");
+  p.max_turn = params.get_positive(s + "max_turn");
+  p.turn_slow_down = params.get_fraction(s + "turn_slow_down");
+  p.near_distance = params.get_positive(s + "near_distance_m");
+  p.far_distance = params.get_positive(s + "far_distance_m");
+  p.slow_down_distance = params.get_positive(s + "slow_down_distance_m");
+  p.min_speed = params.get_fraction(s + "min_speed");
+  p.position_tolerance = params.get_positive(s + "position_tolerance_m");
+  p.heading_tolerance = params.get_positive(s + "heading_tolerance_deg") * kRadPerDeg;
+  p.resume_distance = params.get_positive(s + "resume_distance_m");
+  p.resume_heading = params.get_positive(s + "resume_heading_deg") * kRadPerDeg;
+  p.sprint_bearing = params.get_positive(s + "sprint_bearing_deg") * kRadPerDeg;
+  p.positioning_ball_distance = params.get_positive(s + "positioning_ball_distance_m");
   if (p.max_turn > 1.0 || p.max_turn < p.min_turn) {
     throw ParameterError(s + "max_turn must be in [min_turn, 1] (" + params.origin(s + "max_turn") + ")");
   }
@@ -206,7 +188,7 @@ StopParams StopParams::from(const Parameters& params) {
     throw ParameterError("behavior.stop.brake_time_s must not be negative (" +
                          params.origin("behavior.stop.brake_time_s") + ")");
   }
-  p.settle_time = positive(params, "behavior.stop.settle_time_s");
+  p.settle_time = params.get_positive("behavior.stop.settle_time_s");
   p.walk_standstill = params.get("behavior.stop.walk_standstill") != 0.0;
   return p;
 }

@@ -119,6 +119,20 @@ double Parameters::get(std::string_view name) const {
   return it->second;
 }
 
+double Parameters::get_positive(std::string_view name) const {
+  const double v = get(name);
+  if (!(v > 0.0)) throw ParameterError(fmt::format("{} must be positive, is {} ({})", name, v, origin(name)));
+  return v;
+}
+
+double Parameters::get_fraction(std::string_view name) const {
+  const double v = get(name);
+  if (!(v >= 0.0 && v <= 1.0)) {
+    throw ParameterError(fmt::format("{} must be in [0, 1], is {} ({})", name, v, origin(name)));
+  }
+  return v;
+}
+
 std::string Parameters::origin(std::string_view name) const {
   auto it = origins_.find(name);
   return it == origins_.end() ? std::string() : it->second;

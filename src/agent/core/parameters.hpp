@@ -45,6 +45,9 @@ class Parameters {
   bool has(std::string_view name) const;
   // The value; throws ParameterError "unknown parameter 'name'" when it was never declared.
   double get(std::string_view name) const;
+  // The value, checked: > 0, or within [0, 1]; a ParameterError names it, its value and its file otherwise.
+  double get_positive(std::string_view name) const;
+  double get_fraction(std::string_view name) const;
   // All parameters, sorted by name.
   const std::map<std::string, double, std::less<>>& all() const { return values_; }
   // Where each value came from ("data/agent/defaults.toml", "candidate.toml"), for reports.
