@@ -1,4 +1,4 @@
-// The walk engine's trajectory generator with the initial set on the type-0 Nao: standing, step-size
+// The walk engine's trajectory generator with the release's default set (ut_default.toml) on the type-0 Nao: standing, step-size
 // smoothing, foot motion per phase, swing height, the pendulum's side shift, turning, odometry, stopping,
 // and that every foot pose it produces is reachable by the leg IK (the hand-over to the integration).
 #include "agent/motion/walk/walk_engine.hpp"
@@ -18,7 +18,8 @@ constexpr double kCycle = 0.02;  // s, one simulator cycle
 
 struct Fixture {
   robot::RobotModel model = robot::load_nao(0);
-  WalkParams params = load_walk_params({walk_params_file("initial")});
+  // The release's defaults: the numbers below are worked out from them.
+  WalkParams params = load_walk_params({walk_params_file("initial"), walk_params_file("ut_default")});
   WalkGeometry geometry = walk_geometry(model);
   WalkEngine engine{params, geometry};
 
@@ -265,7 +266,31 @@ TEST(WalkEngine, ZeroRequestStopsAtThePhaseSwitch) {
   EXPECT_NEAR(out.back().right_foot.translation().z(), f.stand_z(), 1e-12);
 }
 
-TEST(WalkEngine, EveryFootPoseOfTheInitialSetIsReachableForType0) {
+// With stop_step_fraction < 1 a stop from full speed takes slowing steps: the walk goes on until every
+// smoothed step is within the fraction of its maximum and stops at that phase switch.
+TEST(WalkEngine, ZeroRequestDecaysTheStepsBeforeStopping) {
+  Fixture f;
+  f.params.stop_step_fraction = 0.1;
+  f.engine.set_params(f.params);
+  f.run({1.0, 0.0, 0.0}, kConverged);
+  const auto out = f.run({}, 400);
+  int walking_cycles = 0;
+  double last_step = 0.0;
+  for (const auto& o : out) {
+    if (!o.walking) break;
+    ++walking_cycles;
+    last_step = o.step_forward;
+  }
+  EXPECT_FALSE(out.back().walking);
+  // From ~0.05 m the P-smoothing (0.03 per cycle) needs ln(10) / 0.03 ~ 77 cycles to fall under 10%, then
+  // the phase ends: more than one phase (19 cycles), less than 77 + 19.
+  EXPECT_GT(walking_cycles, 60);
+  EXPECT_LE(walking_cycles, 77 + 19);
+  EXPECT_LE(last_step, 0.1 * f.params.max_step_size_x + 1e-12);
+  EXPECT_GT(last_step, 0.0);
+}
+
+TEST(WalkEngine, EveryFootPoseOfTheReleaseSetIsReachableForType0) {
   const std::vector<WalkRequest> requests = {
       {1.0, 0.0, 0.0},  {-1.0, 0.0, 0.0}, {0.0, 1.0, 0.0},  {0.0, -1.0, 0.0},
       {0.0, 0.0, 1.0},  {0.0, 0.0, -1.0}, {1.0, 1.0, 1.0},  {1.0, -1.0, -1.0},

@@ -24,8 +24,9 @@ std::string load_error(const std::vector<std::filesystem::path>& files) {
   return "no error";
 }
 
-TEST(WalkParams, InitialSetLoadsInSiUnits) {
-  const WalkParams p = load_walk_params({walk_params_file("initial")});
+// The release's defaults (ut_default.toml over initial.toml names every release key), read in SI units.
+TEST(WalkParams, ReleaseDefaultsLoadInSiUnits) {
+  const WalkParams p = load_walk_params({walk_params_file("initial"), walk_params_file("ut_default")});
   EXPECT_DOUBLE_EQ(p.walk_height, 0.175);
   EXPECT_DOUBLE_EQ(p.max_step_size_x, 0.050);
   EXPECT_DOUBLE_EQ(p.max_step_size_y, 0.040);
@@ -40,6 +41,9 @@ TEST(WalkParams, InitialSetLoadsInSiUnits) {
   EXPECT_DOUBLE_EQ(p.pid_step_size_x, 0.03);
   EXPECT_DOUBLE_EQ(p.pid_roll, 0.2);
   EXPECT_DOUBLE_EQ(p.foot_separation, 0.100);
+  EXPECT_DOUBLE_EQ(p.joint_scale, 1.0);
+  EXPECT_DOUBLE_EQ(p.joint_feedforward, 0.0);
+  EXPECT_DOUBLE_EQ(p.torso_pitch, 0.0);
 }
 
 TEST(WalkParams, LayerOverridesOnlyTheKeysItNames) {

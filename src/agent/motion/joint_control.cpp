@@ -63,7 +63,8 @@ const std::vector<double>& JointController::control(const JointRequest& request,
     previous_error_[j] = e;
     has_previous_[j] = true;
     const double scale = j < request.scale.size() ? request.scale[j] : 1.0;
-    const double v = scale * (kp_[j] * e + ki_[j] * integral_[j] + kd_[j] * derivative);
+    const double feedforward = j < request.velocity.size() ? request.velocity[j] : 0.0;
+    const double v = scale * (kp_[j] * e + ki_[j] * integral_[j] + kd_[j] * derivative) + feedforward;
     out_[j] = std::clamp(v, -spec.max_speed, spec.max_speed);
   }
   return out_;

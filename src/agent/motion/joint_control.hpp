@@ -1,7 +1,9 @@
 #pragma once
 // Per-joint PID control: target angle -> hinge velocity command (rad/s), the hinge effector's value
 // (rcssserver3d.md 2.5: the value is ODE's motor target velocity, clamped to the joint's max speed).
-//   e = target - angle (rad);  v = scale * (kp * e + ki * sum(e * dt) + kd * (e - e_prev) / dt)
+//   e = target - angle (rad);  v = scale * (kp * e + ki * sum(e * dt) + kd * (e - e_prev) / dt) + velocity
+// (velocity: the request's feed-forward, the target's own rate, so a moving target is tracked without the
+// P term's lag)
 // clamped to +-max_speed of the model's joint. The target is first clamped to the joint's range (a stop
 // cannot be passed, so the error is measured to the stop) and the integral to +-max_speed / ki. Gains from
 // Parameters: "joint_control.kp", ".ki",

@@ -33,11 +33,7 @@ MotionManager::MotionManager(const robot::RobotModel& model, const Parameters& p
   request_.resize(model.joints.size());
   velocities_.assign(model.joints.size(), 0.0);
   scan_amplitude_ = params.get("motion.head_scan.amplitude_deg") * kRadPerDeg;
-  scan_period_ = params.get("motion.head_scan.period_s");
-  if (!(scan_period_ > 0.0)) {
-    throw ParameterError("motion.head_scan.period_s must be positive (" +
-                         params.origin("motion.head_scan.period_s") + ")");
-  }
+  scan_period_ = params.get_positive("motion.head_scan.period_s");
   walk_cooldown_ = params.get("motion.walk_cooldown_s");
   skills_.get(kStandSkill);  // fails now, naming the known skills, rather than at the first Stand request
 }
@@ -49,6 +45,7 @@ std::string_view MotionManager::playing() const {
 void MotionManager::start(std::string_view name, const std::vector<double>& angles) {
   const Skill& skill = skills_.get(name);
   controller_.reset();
+  std::fill(request_.velocity.begin(), request_.velocity.end(), 0.0);  // skills send no feed-forward
   player_.start(skill, angles, request_);
   playing_ = skill.name;
   standing_ = name == kStandSkill;
@@ -108,7 +105,11 @@ bool MotionManager::update_walk(const MotionRequest& request, const BodyState& b
     walker_.reset();
     return false;
   }
-  // Anything but a walk stops the walk first: the step ends, then the cool-down at the standstill.
+  // Anything but a walk stops the walk first: the step ends, then the cool-down at the standstill. A
+  // stand asked for after walking is the walk's own standstill (the release's STAND is the walk engine's
+  // posture): switching to the crouched stand skill would be a posture change of its own. Only a skill
+  // ends the walk.
+  const bool wants_skill = request.kind == MotionRequest::Kind::Skill && request.skill != kStandSkill;
   WalkCommand command = wants_walk ? request.walk : WalkCommand{};
   command.set = wants_walk ? request.walk.set : std::string(walker_.set());
   if (!wants_walk) {
@@ -121,7 +122,7 @@ bool MotionManager::update_walk(const MotionRequest& request, const BodyState& b
     return true;
   }
   standstill_time_ += dt;
-  if (standstill_time_ < walk_cooldown_) return true;
+  if (!wants_skill || standstill_time_ < walk_cooldown_) return true;
   walking_ = false;
   walker_.reset();
   return false;

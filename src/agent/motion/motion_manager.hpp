@@ -8,9 +8,10 @@
 //          "stand" is asking for Stand. A skill starts from the measured angles with the PID state
 //          cleared; its first keyframe's wait counts from the next cycle.
 //   Walk: the walk engine (walk_controller.hpp) toward the command, from the stand or the walk's own
-//         standstill at once; any other request while walking first stops the walk (the step in progress
-//         ends, then motion.walk_cooldown_s at the walk's standstill, the release's 0.5 s), except that a
-//         fall always wins at once (the get-up). A skill started from the walk leaves the walk standing.
+//         standstill at once. A Stand while walking stops the walk (the slowing steps, then the walk's
+//         standstill, which is the stand from then on: the release's STAND is the walk's posture); a
+//         Skill while walking stops it too and starts after motion.walk_cooldown_s at the standstill (the
+//         release's 0.5 s); a fall always wins at once (the get-up).
 //   head: scanning (amplitude and period from "motion.head_scan.*" parameters) or held angles, unless
 //         the playing skill sets head targets itself.
 // Joint targets then go through the JointController (PID, joint_control.hpp).

@@ -54,6 +54,12 @@ WalkController::WalkController(const robot::RobotModel& model, const Parameters&
   blend_from_ = engine_.params();
 }
 
+std::vector<std::string> WalkController::set_names() const {
+  std::vector<std::string> names;
+  for (const auto& [name, params] : sets_) names.push_back(name);
+  return names;
+}
+
 void WalkController::reset() {
   engine_ = walk::WalkEngine(engine_.params(), walk::walk_geometry(model_));
   output_ = walk::WalkOutput{};
@@ -131,9 +137,12 @@ void WalkController::update(const WalkCommand& command, const BodyState& body, d
   const Eigen::Vector3d& up = body.up;
   const double pitch = std::atan2(-up.y(), up.z());  // + = leaning forward
   const double roll = std::atan2(-up.x(), up.z());   // + = leaning right
+  // The constant lean: feet back under a forward-leaning torso (a rotation about x by -torso_pitch).
   Eigen::Isometry3d correction = Eigen::Isometry3d::Identity();
+  correction.linear() = Eigen::AngleAxisd(-p.torso_pitch, Eigen::Vector3d::UnitX()).toRotationMatrix();
   if (output_.walking) {
-    correction.linear() = (Eigen::AngleAxisd(p.pid_tilt * pitch, Eigen::Vector3d::UnitX()) *
+    correction.linear() = correction.linear() *
+                          (Eigen::AngleAxisd(p.pid_tilt * pitch, Eigen::Vector3d::UnitX()) *
                            Eigen::AngleAxisd(-p.pid_roll * roll, Eigen::Vector3d::UnitY()))
                               .toRotationMatrix();
     correction.translation() = Eigen::Vector3d(p.pid_com_x * com_error_.x(), p.pid_com_y * com_error_.y(), 0.0);
@@ -141,16 +150,21 @@ void WalkController::update(const WalkCommand& command, const BodyState& body, d
   const Eigen::Isometry3d left_foot = correction * output_.left_foot;
   const Eigen::Isometry3d right_foot = correction * output_.right_foot;
 
+  // Each walk joint: its target, the set's gain scale, and the feed-forward share of the target's rate.
+  const auto drive = [&](std::size_t j, double target) {
+    request.target[j] = target;
+    request.scale[j] = p.joint_scale;
+    request.active[j] = true;
+    const bool has_rate = have_expected_ && dt > 0.0;
+    request.velocity[j] = has_rate ? p.joint_feedforward * (target - expected_angles_[j]) / dt : 0.0;
+  };
   bool unreachable = false;
   const auto set_leg = [&](robot::LegSide side, const Eigen::Isometry3d& foot,
                            const std::array<std::size_t, 6>& joints) {
     const robot::LegIkResult ik = robot::solve_leg_ik_with_yaw_pitch(model_, side, foot, output_.groin);
     unreachable = unreachable || !ik.reachable;
-    for (std::size_t i = 0; i < joints.size(); ++i) {
-      request.target[joints[i]] = ik.angles[i];
-      request.scale[joints[i]] = p.joint_scale;
-      request.active[joints[i]] = true;
-    }
+    max_ik_error_ = std::max(max_ik_error_, ik.position_error);
+    for (std::size_t i = 0; i < joints.size(); ++i) drive(joints[i], ik.angles[i]);
   };
   set_leg(robot::LegSide::Left, left_foot, left_leg_);
   set_leg(robot::LegSide::Right, right_foot, right_leg_);
@@ -163,12 +177,8 @@ void WalkController::update(const WalkCommand& command, const BodyState& body, d
     arm[1] += p.pid_arm_y * com_error_.x() * kMmPerM * kRadPerDeg;
   }
   for (std::size_t i = 0; i < arm.size(); ++i) {
-    request.target[left_arm_[i]] = arm[i];
-    request.target[right_arm_[i]] = right_arm_sign_[i] * arm[i];
-    for (const std::size_t j : {left_arm_[i], right_arm_[i]}) {
-      request.scale[j] = p.joint_scale;
-      request.active[j] = true;
-    }
+    drive(left_arm_[i], arm[i]);
+    drive(right_arm_[i], right_arm_sign_[i] * arm[i]);
   }
   expected_angles_ = request.target;
   have_expected_ = true;

@@ -4,6 +4,8 @@
 // feedback, become leg joint targets through the leg IK; the arms hold a fixed posture (plus the COM
 // feedback's offsets); the joint controller then drives them with the set's joint_scale.
 //
+// Posture: the set's torso_pitch leans the torso forward over the feet (both foot targets rotated about
+// the torso), standing and walking alike.
 // Balance feedback (gains from the active WalkParams):
 // - tilt/roll: the torso's measured pitch and roll (BodyState::up) rotate both foot targets about the torso
 //   by pid_tilt * pitch and pid_roll * roll toward where they would be under a level torso (1 = the legs
@@ -55,8 +57,12 @@ class WalkController {
   std::string_view set() const { return set_; }
   const walk::WalkParams& params() const { return engine_.params(); }
   bool has_set(std::string_view name) const { return sets_.find(name) != sets_.end(); }
+  std::vector<std::string> set_names() const;
   Eigen::Vector2d com_error() const { return com_error_; }  // m, level frame: x right, y forward
   long unreachable_cycles() const { return unreachable_cycles_; }  // cycles a foot target was out of reach
+  // The largest distance (m) between a foot target and where the IK's nearest solution puts the foot: how
+  // far out of reach the gait's unreachable targets were (the joints get that nearest solution).
+  double max_ik_error() const { return max_ik_error_; }
 
  private:
   void select_set(const std::string& name, double dt);
@@ -82,6 +88,7 @@ class WalkController {
   Eigen::Vector2d com_error_ = Eigen::Vector2d::Zero();
   robot::BodyPoses poses_;
   long unreachable_cycles_ = 0;
+  double max_ik_error_ = 0.0;
 };
 
 }  // namespace kicklab::agent

@@ -72,6 +72,13 @@ void WalkEngine::smooth_steps(const WalkRequest& request) {
                     params_.max_step_size_angle);
 }
 
+bool WalkEngine::steps_small() const {
+  const double f = params_.stop_step_fraction;
+  return std::abs(step_forward_) <= f * std::abs(params_.max_step_size_x) &&
+         std::abs(step_side_) <= f * std::abs(params_.max_step_size_y) &&
+         std::abs(step_turn_) <= f * std::abs(params_.max_step_size_angle);
+}
+
 void WalkEngine::start_phase() {
   swing_start_ = left_swing_ ? left_ : right_;
   stance_start_ = left_swing_ ? right_ : left_;
@@ -121,7 +128,7 @@ WalkOutput WalkEngine::step(const WalkRequest& request, double dt) {
   tau_ += advance;
   if (tau_ >= 1.0) {
     tau_ = std::fmod(tau_, 1.0);
-    if (zero_request) return stand();
+    if (zero_request && steps_small()) return stand();
     left_swing_ = !left_swing_;
     start_phase();
   }

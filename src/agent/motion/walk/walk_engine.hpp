@@ -29,10 +29,12 @@
 //   turned inward, beyond its 1-degree limit.
 // - Step sizes: request fraction (clamped to [-1, 1]) * max_step_size, slowed by the COM error (2.3),
 //   P-smoothed with pid_step_size_* each cycle, then cropped to +-|max_step_size|.
-// - Standing: walking starts with a non-zero request and stops at a phase switch with a zero request; a
-//   standing engine keeps the feet at their standing place (x = +-foot_separation / 2, y under the hip,
-//   z = hip - walk_height), no shift, no lift, and zero step sizes. Stopping snaps the feet back from
-//   where the last (already decayed) step left them: at most half a smoothed step.
+// - Standing: walking starts with a non-zero request; with a zero request the steps decay (the same
+//   smoothing toward 0) and the walk stops at the first phase switch where every smoothed step is within
+//   stop_step_fraction of its maximum, so a robot at full speed takes its slowing steps instead of planting
+//   its feet. A standing engine keeps the feet at their standing place (x = +-foot_separation / 2, y under
+//   the hip, z = hip - walk_height), no shift, no lift, and zero step sizes. Stopping snaps the feet back
+//   from where the last (decayed) step left them: at most half of a step that small.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -96,6 +98,7 @@ class WalkEngine {
   };
 
   void smooth_steps(const WalkRequest& request);
+  bool steps_small() const;  // every smoothed step within stop_step_fraction of its maximum
   void start_phase();
   Eigen::Isometry3d foot_pose(const Foot& foot, bool left, double lift, double pitch, double shift) const;
 

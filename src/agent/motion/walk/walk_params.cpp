@@ -21,7 +21,7 @@ struct Key {
 
 constexpr double kUnit = 1.0;
 
-const std::array<Key, 29> kKeys = {{
+const std::array<Key, 32> kKeys = {{
     {"max_step_size_angle", &WalkParams::max_step_size_angle, kUnit},
     {"max_step_size_x", &WalkParams::max_step_size_x, kMillimetre},
     {"max_step_size_y", &WalkParams::max_step_size_y, kMillimetre},
@@ -51,6 +51,9 @@ const std::array<Key, 29> kKeys = {{
     {"pid_arm_y", &WalkParams::pid_arm_y, kUnit},
     {"foot_separation", &WalkParams::foot_separation, kMillimetre},
     {"joint_scale", &WalkParams::joint_scale, kUnit},
+    {"joint_feedforward", &WalkParams::joint_feedforward, kUnit},
+    {"torso_pitch", &WalkParams::torso_pitch, kUnit},
+    {"stop_step_fraction", &WalkParams::stop_step_fraction, kUnit},
 }};
 
 [[noreturn]] void fail(const std::string& origin, std::string_view key, std::string_view what) {
@@ -64,6 +67,9 @@ void validate_walk_params(const WalkParams& p, const std::string& origin) {
   if (!(p.phase_length > 0.0)) fail(origin, "phase_length", "must be > 0 (the phase advances by dt / it)");
   if (!(p.fraction_moving > 0.0)) fail(origin, "fraction_moving", "must be > 0 (the swing divides by it)");
   if (!(p.fraction_in_air > 0.0)) fail(origin, "fraction_in_air", "must be > 0 (the lift divides by it)");
+  if (!(p.stop_step_fraction > 0.0)) {
+    fail(origin, "stop_step_fraction", "must be > 0 (decayed steps never reach 0: the walk would not stop)");
+  }
   if (!(p.joint_scale > 0.0)) fail(origin, "joint_scale", "must be > 0 (it scales the joints' gains)");
   if (p.max_acceptable_com_error == p.max_normal_com_error) {
     fail(origin, "max_acceptable_com_error", "must differ from max_normal_com_error (slow-down divides by it)");

@@ -43,6 +43,15 @@ struct WalkParams {
   // kicklab's addition: multiplies the leg and arm joint PID gains while walking (1 = the joint
   // controller's own gains; the release's walk ran at its fixed P).
   double joint_scale = 0.0;
+  // kicklab's addition: the fraction of the targets' own rate sent as feed-forward velocity (0 = P control
+  // only, as the release; 1 = the joints follow the trajectory without the P term's lag).
+  double joint_feedforward = 0.0;
+  // kicklab's addition: a constant forward lean of the torso over the feet (rad, + = forward), applied
+  // like the tilt feedback, as a rotation of both foot targets about the torso.
+  double torso_pitch = 0.0;
+  // kicklab's addition: asked to stop, the walk keeps stepping until every smoothed step is within this
+  // fraction of its maximum (0: until they have decayed to nothing; 1: at the next phase switch).
+  double stop_step_fraction = 0.0;
 };
 
 // A parameter file is wrong or the set is incomplete or undefined: names the file (where one is to blame)
