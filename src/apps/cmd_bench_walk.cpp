@@ -27,6 +27,13 @@ namespace kicklab::apps {
 
 namespace {
 
+// Seeded start variations (tasks::WalkRunConfig), as the walk tests use: seeds then differ in physics.
+void vary_start(tasks::WalkRunConfig& c) {
+  c.start_spread = 0.5;
+  c.heading_spread_deg = 30.0;
+  c.settle_spread = 0.3;
+}
+
 struct BenchWalkArgs {
   bool json = false;
   bool quick = false;
@@ -51,6 +58,7 @@ WalkFigures measure(const BenchWalkArgs& a, int type, const std::string& set) {
     c.seed = a.seed;
     c.duration = seconds;
     c.walk_files = a.walk_files;
+    vary_start(c);
     c.task = [command, seconds] {
       return std::make_unique<tasks::ScriptedWalk>(std::vector<tasks::WalkSegment>{{seconds, command}});
     };
@@ -75,6 +83,7 @@ WalkFigures measure(const BenchWalkArgs& a, int type, const std::string& set) {
   c.seed = a.seed;
   c.duration = 2.0 * window;
   c.walk_files = a.walk_files;
+  vary_start(c);
   c.task = [course] { return std::make_unique<tasks::ScriptedWalk>(course); };
   ++f.runs;
   if (tasks::run_walk(c).fell) ++f.falls;

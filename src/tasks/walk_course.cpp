@@ -1,35 +1,18 @@
 #include "tasks/walk_course.hpp"
 
-#include <fmt/format.h>
-
-#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
 
-#include "agent/agent.hpp"
-#include "agent/behavior/basic_player.hpp"
-#include "agent/motion/motion_manager.hpp"
 #include "agent/motion/walk/walk_sets.hpp"
-#include "match/agent_player.hpp"
-#include "server/simulation.hpp"
 
 namespace kicklab::tasks {
 
 namespace {
 
-constexpr double kCycle = 0.02;  // s
-// Fallen by the ground truth, as run_walk judges it: the torso's up axis more than 60 degrees from vertical.
-constexpr double kFallenUpZ = 0.5;
-constexpr double kAfterFall = 1.0;  // s of track kept after a fall
 // Draws of a target before the leg-length condition is given up (a region too small for the legs).
 constexpr int kTargetDraws = 1000;
-
-double heading_of(const Eigen::Isometry3d& torso) {
-  const Eigen::Vector3d forward = torso.rotation() * Eigen::Vector3d::UnitY();
-  return std::atan2(forward.y(), forward.x());
-}
 
 }  // namespace
 
@@ -111,76 +94,11 @@ CourseRunResult run_random_target_course(WalkRunConfig run, const CourseConfig& 
 }
 
 BallWalkResult run_walk_with_ball(const WalkRunConfig& config, const Eigen::Vector2d& ball) {
-  // The same scene as run_walk (walk_trials.cpp) plus the ball: placed after the robot's start move, at rest.
-  if (!config.task) throw std::invalid_argument("walk run with ball: no task behaviour");
-  server::SimulationOptions options;
-  options.seed = config.seed;
-  options.noise = config.noise;
-  options.data_dir = config.data_dir;
-  server::Simulation sim(options);
-  agent::AgentConfig agent_config;
-  agent_config.team = "walk";
-  agent_config.unum = 1;
-  agent_config.robot_type = config.robot_type;
-  agent_config.data_dir = config.data_dir;
-  agent_config.seed = config.seed;
-  agent_config.walk_files = config.walk_files;
-  auto owned = std::make_unique<match::AgentPlayer>(agent_config);
-  agent::Agent& agent = owned->agent();
-  const server::AgentId id = sim.connect_inprocess(std::move(owned), "walk-ball-run");
-
-  for (int i = 0; i < 50; ++i) {
-    sim.cycle();
-    const auto info = sim.agent(id);
-    if (info && info->robot && info->unum != 0) break;
-  }
-  const auto info = sim.agent(id);
-  if (!info || !info->robot) throw std::runtime_error("walk run with ball: the agent did not get a robot");
-  const sim::RobotId robot = *info->robot;
-  sim.receive_trainer("(playMode PlayOn)");
-  const double z = sim.world().torso_pose(robot).translation().z();
-  constexpr double kMoveYawOfPlusX = -90.0;  // the trainer's move: yaw 0 faces +y (rcssserver3d.md 7)
-  sim.receive_trainer(fmt::format("(agent (unum 1)(team Left)(move {} {} {} {}))", config.start.x(),
-                                  config.start.y(), z, config.start_heading_deg + kMoveYawOfPlusX));
-  const double ball_z = sim.world().ball_position().z();  // resting on the ground: its radius
-  sim.receive_trainer(fmt::format("(ball (pos {} {} {})(vel 0 0 0))", ball.x(), ball.y(), ball_z));
-  const long settle = std::lround(config.settle_time / kCycle);
-  for (long i = 0; i < settle; ++i) sim.cycle();
-
-  agent.set_task(config.task());
+  WalkRunConfig with_ball = config;
+  with_ball.ball = ball;
   BallWalkResult result;
-  WalkRunResult& walk = result.walk;
-  const long cycles = std::lround(config.duration / kCycle);
-  double unwrapped = heading_of(sim.world().torso_pose(robot));
-  double last = unwrapped;
-  bool was_getting_up = false;
-  for (long i = 0; i <= cycles; ++i) {
-    if (i > 0) sim.cycle();
-    const Eigen::Isometry3d torso = sim.world().torso_pose(robot);
-    const double h = heading_of(torso);
-    double d = h - last;
-    d -= 2.0 * std::numbers::pi * std::round(d / (2.0 * std::numbers::pi));
-    unwrapped += d;
-    last = h;
-    const double t = static_cast<double>(i) * kCycle;
-    WalkSample sample;
-    sample.time = t;
-    sample.position = torso.translation().head<2>();
-    sample.heading = unwrapped;
-    sample.torso_height = torso.translation().z();
-    walk.track.push_back(sample);
-    result.ball.push_back(BallSample{t, sim.world().ball_position().head<2>()});
-    const bool getting_up = !agent.behavior().getting_up().empty();
-    if (getting_up && !was_getting_up) ++walk.getups_started;
-    was_getting_up = getting_up;
-    const double up_z = (torso.rotation() * Eigen::Vector3d::UnitZ()).z();
-    if (!walk.fell && up_z < kFallenUpZ) {
-      walk.fell = true;
-      walk.fall_time = t;
-    }
-    if (walk.fell && t > walk.fall_time + kAfterFall) break;
-  }
-  walk.ik_unreachable_cycles = agent.motion().walk().unreachable_cycles();
+  result.walk = run_walk(with_ball);
+  for (const WalkSample& s : result.walk.track) result.ball.push_back(BallSample{s.time, s.ball});
   return result;
 }
 

@@ -103,12 +103,23 @@ WalkRunResult run_walk(const WalkRunConfig& config) {
   if (!info || !info->robot) throw std::runtime_error("walk run: the agent did not get a robot");
   const sim::RobotId robot = *info->robot;
   sim.receive_trainer("(playMode PlayOn)");
+  std::mt19937_64 rng(config.seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double x = config.start.x() + config.start_spread * unit(rng);
+  const double y = config.start.y() + config.start_spread * unit(rng);
+  const double heading = config.start_heading_deg + config.heading_spread_deg * unit(rng);
+  const double settle_time = config.settle_time + config.settle_spread * unit(rng);
   const double z = sim.world().torso_pose(robot).translation().z();
   // The trainer's move turns the torso to an absolute yaw whose 0 faces +y (rcssserver3d.md 7).
   constexpr double kMoveYawOfPlusX = -90.0;
-  sim.receive_trainer(fmt::format("(agent (unum 1)(team Left)(move {} {} {} {}))", config.start.x(),
-                                  config.start.y(), z, config.start_heading_deg + kMoveYawOfPlusX));
-  const long settle = std::lround(config.settle_time / kCycle);
+  sim.receive_trainer(
+      fmt::format("(agent (unum 1)(team Left)(move {} {} {} {}))", x, y, z, heading + kMoveYawOfPlusX));
+  if (config.ball) {
+    const double ball_z = sim.world().ball_position().z();  // resting on the ground: its radius
+    sim.receive_trainer(
+        fmt::format("(ball (pos {} {} {})(vel 0 0 0))", config.ball->x(), config.ball->y(), ball_z));
+  }
+  const long settle = std::lround(std::max(settle_time, 0.0) / kCycle);
   for (long i = 0; i < settle; ++i) sim.cycle();
 
   agent.set_task(config.task());
@@ -126,16 +137,17 @@ WalkRunResult run_walk(const WalkRunConfig& config) {
     unwrapped += d;
     last = h;
     const double t = static_cast<double>(i) * kCycle;
-    result.track.push_back(WalkSample{t, torso.translation().head<2>(), unwrapped, torso.translation().z()});
+    const double up_z = (torso.rotation() * Eigen::Vector3d::UnitZ()).z();
+    result.track.push_back(WalkSample{t, torso.translation().head<2>(), unwrapped, torso.translation().z(),
+                                      up_z, sim.world().ball_position().head<2>()});
     const bool getting_up = !agent.behavior().getting_up().empty();
     if (getting_up && !was_getting_up) ++result.getups_started;
     was_getting_up = getting_up;
-    const double up_z = (torso.rotation() * Eigen::Vector3d::UnitZ()).z();
     if (!result.fell && up_z < kFallenUpZ) {
       result.fell = true;
       result.fall_time = t;
     }
-    if (result.fell && t > result.fall_time + kAfterFall) break;
+    if (config.stop_after_fall && result.fell && t > result.fall_time + kAfterFall) break;
   }
   result.ik_unreachable_cycles = agent.motion().walk().unreachable_cycles();
   return result;

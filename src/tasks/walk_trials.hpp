@@ -48,6 +48,13 @@ struct WalkRunConfig {
   double duration = 10.0;            // s the task runs
   Eigen::Vector2d start = Eigen::Vector2d(-4.0, 0.0);  // m, field frame
   double start_heading_deg = 0.0;    // 0 = facing the opponents' goal (+x)
+  // Seeded variations of the start (uniform in +-spread), so that seeds differ in more than vision noise:
+  // the physics is deterministic, but where and when the walk starts changes every contact after.
+  double start_spread = 0.0;          // m, each of x and y
+  double heading_spread_deg = 0.0;
+  double settle_spread = 0.0;         // s
+  bool stop_after_fall = true;        // end the run 1 s after a fall (false: run on, the agent gets up)
+  std::optional<Eigen::Vector2d> ball;  // m, field frame: the ball at rest there from the start of the settle
   // Makes the task behaviour (called once per run); ScriptedWalk for a list of segments.
   std::function<std::unique_ptr<agent::Behavior>()> task;
   std::vector<std::filesystem::path> walk_files;  // extra walk parameter layers (agent::AgentConfig)
@@ -59,6 +66,8 @@ struct WalkSample {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m, field frame, torso
   double heading = 0.0;                                // rad, unwrapped (continuous over turns)
   double torso_height = 0.0;                           // m
+  double up_z = 1.0;                                   // world z of the torso's up axis (1 = upright)
+  Eigen::Vector2d ball = Eigen::Vector2d::Zero();      // m, field frame, the ball's ground truth
 };
 
 struct WalkRunResult {

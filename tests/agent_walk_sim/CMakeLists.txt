@@ -1,0 +1,1 @@
+kicklab_test(agent_walk_sim DEPS kicklab_tasks kicklab_agent)
