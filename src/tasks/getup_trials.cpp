@@ -22,6 +22,7 @@
 #include "robot/model.hpp"
 #include "server/inprocess_agent.hpp"
 #include "server/simulation.hpp"
+#include "tasks/trial_agent.hpp"
 
 namespace kicklab::tasks {
 
@@ -169,12 +170,8 @@ TrialOutcome run_trial(const GetupTrialsConfig& config, const robot::RobotModel&
   options.seed = trial_seed;
   options.data_dir = config.data_dir;
   server::Simulation sim(options);
-  agent::AgentConfig agent_config;
-  agent_config.team = "getup";
-  agent_config.unum = 1;
-  agent_config.robot_type = config.robot_type;
-  agent_config.data_dir = config.data_dir;
-  agent_config.seed = trial_seed;
+  const agent::AgentConfig agent_config =
+      trial_agent_config("getup", config.robot_type, config.data_dir, trial_seed);
   auto owned = std::make_unique<FallingAgent>(agent_config, model, base_params);
   FallingAgent& player = *owned;
   const server::AgentId id = sim.connect_inprocess(std::move(owned), "getup-trial");

@@ -21,6 +21,7 @@
 #include "robot/model.hpp"
 #include "server/scripted_agent.hpp"
 #include "server/simulation.hpp"
+#include "tasks/trial_agent.hpp"
 
 namespace kicklab::tasks {
 
@@ -172,13 +173,8 @@ class FullAgent : public server::InProcessAgent {
 
  private:
   static agent::AgentConfig make_config(const LocalizationRunConfig& c) {
-    agent::AgentConfig a;
-    a.team = kTeam;
-    a.unum = 1;
-    a.robot_type = c.robot_type;
+    agent::AgentConfig a = trial_agent_config(kTeam, c.robot_type, c.data_dir, c.seed);
     a.param_files = c.param_files;
-    a.data_dir = c.data_dir;
-    a.seed = c.seed;
     return a;
   }
   Script& script_;

@@ -14,6 +14,7 @@
 #include "agent/motion/motion_manager.hpp"
 #include "match/agent_player.hpp"
 #include "server/simulation.hpp"
+#include "tasks/trial_agent.hpp"
 
 namespace kicklab::tasks {
 
@@ -82,12 +83,7 @@ WalkRunResult run_walk(const WalkRunConfig& config) {
   options.noise = config.noise;
   options.data_dir = config.data_dir;
   server::Simulation sim(options);
-  agent::AgentConfig agent_config;
-  agent_config.team = "walk";
-  agent_config.unum = 1;
-  agent_config.robot_type = config.robot_type;
-  agent_config.data_dir = config.data_dir;
-  agent_config.seed = config.seed;
+  agent::AgentConfig agent_config = trial_agent_config("walk", config.robot_type, config.data_dir, config.seed);
   agent_config.walk_files = config.walk_files;
   auto owned = std::make_unique<match::AgentPlayer>(agent_config);
   agent::Agent& agent = owned->agent();
