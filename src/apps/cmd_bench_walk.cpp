@@ -1,7 +1,8 @@
 // `kicklab bench walk`: the walk's figures (issue 6, "Speed" and "Reported figures"). For each robot type
 // and parameter set, on the embedded simulator with vision noise: forward speed over 10 s from standstill,
 // the best 10 s forward speed of a 20 s walk, backward, sideways (left) and turn (counter-clockwise) rates
-// over 10 s, and how many of those runs and of a 20 s course of random commands fell. Ground truth from the simulator; the agent only walks.
+// over 10 s, and how many of those runs and of a 20 s course of random commands fell. Ground truth from
+// the simulator; the agent only walks.
 #include <fmt/format.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -51,21 +52,23 @@ struct WalkFigures {
 WalkFigures measure(const BenchWalkArgs& a, int type, const std::string& set) {
   const double window = a.quick ? 2.0 : 10.0;
   WalkFigures f;
-  const auto run = [&](agent::WalkCommand command, double seconds) {
-    command.set = set;
+  // One run of `segments` (counted, with its fall); `run` holds one command for `seconds`.
+  const auto run_segments = [&](std::vector<tasks::WalkSegment> segments, double seconds) {
     tasks::WalkRunConfig c;
     c.robot_type = type;
     c.seed = a.seed;
     c.duration = seconds;
     c.walk_files = a.walk_files;
     vary_start(c);
-    c.task = [command, seconds] {
-      return std::make_unique<tasks::ScriptedWalk>(std::vector<tasks::WalkSegment>{{seconds, command}});
-    };
+    c.task = [segments] { return std::make_unique<tasks::ScriptedWalk>(segments); };
     tasks::WalkRunResult r = tasks::run_walk(c);
     ++f.runs;
     if (r.fell) ++f.falls;
     return r;
+  };
+  const auto run = [&](agent::WalkCommand command, double seconds) {
+    command.set = set;
+    return run_segments({{seconds, command}}, seconds);
   };
   const tasks::WalkRunResult fwd = run({1.0, 0.0, 0.0}, 2.0 * window);
   f.forward_10s = tasks::forward_distance(fwd, 0.0, window) / window;
@@ -77,16 +80,8 @@ WalkFigures measure(const BenchWalkArgs& a, int type, const std::string& set) {
   f.side = tasks::side_distance(run({0.0, 1.0, 0.0}, window), 0.0, window) / window;
   f.turn_dps = tasks::turned(run({0.0, 0.0, 1.0}, window), 0.0, window) / window * 180.0 / std::numbers::pi;
   // A course of seeded random commands (each held 1-2 s, stops included): only its falls count.
-  const std::vector<tasks::WalkSegment> course = tasks::random_walk_segments(a.seed, 2.0 * window, set);
-  tasks::WalkRunConfig c;
-  c.robot_type = type;
-  c.seed = a.seed;
-  c.duration = 2.0 * window;
-  c.walk_files = a.walk_files;
-  vary_start(c);
-  c.task = [course] { return std::make_unique<tasks::ScriptedWalk>(course); };
-  ++f.runs;
-  if (tasks::run_walk(c).fell) ++f.falls;
+  // A course of seeded random commands (each held 1-2 s, stops included): only its falls count.
+  run_segments(tasks::random_walk_segments(a.seed, 2.0 * window, set), 2.0 * window);
   return f;
 }
 

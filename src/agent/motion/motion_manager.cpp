@@ -110,11 +110,8 @@ bool MotionManager::update_walk(const MotionRequest& request, const BodyState& b
   // posture): switching to the crouched stand skill would be a posture change of its own. Only a skill
   // ends the walk.
   const bool wants_skill = request.kind == MotionRequest::Kind::Skill && request.skill != kStandSkill;
-  WalkCommand command = wants_walk ? request.walk : WalkCommand{};
-  command.set = wants_walk ? request.walk.set : std::string(walker_.set());
-  if (!wants_walk) {
-    command.forward = command.side = command.turn = 0.0;
-  }
+  const WalkCommand command =
+      wants_walk ? request.walk : WalkCommand{0.0, 0.0, 0.0, std::string(walker_.set())};
   walker_.update(command, body, dt, request_);
   odometry_ = walker_.odometry();
   if (wants_walk || walker_.walking()) {

@@ -96,12 +96,8 @@ void WalkController::select_set(const std::string& name, double dt) {
 Eigen::Vector3d WalkController::centre_of_mass(const std::vector<double>& angles) {
   robot::forward_kinematics(model_, angles, poses_);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  double mass = 0.0;
-  for (std::size_t b = 0; b < model_.bodies.size(); ++b) {
-    sum += model_.bodies[b].mass * poses_[b].translation();
-    mass += model_.bodies[b].mass;
-  }
-  return sum / mass;
+  for (std::size_t b = 0; b < model_.bodies.size(); ++b) sum += model_.bodies[b].mass * poses_[b].translation();
+  return sum / model_.total_mass();
 }
 
 void WalkController::measure_com(const BodyState& body) {
