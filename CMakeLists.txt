@@ -25,6 +25,10 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(Threads REQUIRED)
+# Optimization across machines: rank 0 optimizes, the other ranks evaluate (src/opt/eval).
+find_package(MPI REQUIRED COMPONENTS CXX)
+# `kicklab plot`: PNG plots of optimization runs.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 include(cmake/kicklab.cmake)
 

@@ -15,6 +15,9 @@ packages=(
   zlib1g-dev            # gzip replays (the monitor log, as RoboViz reads it)
   libboost-dev          # Boost.Beast (header-only): the browser viewer's HTTP and WebSocket server
   libgtest-dev libgmock-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin  # optimization on MPI ranks (`mpirun -np N kicklab optimize ...`)
+  libcairo2-dev         # `kicklab plot`: PNG plots of optimization runs
+  libpagmo-dev          # test-only: the reference CMA-ES that src/opt/cmaes is checked against
   clang libclang-rt-14-dev  # libFuzzer targets
   chromium fonts-liberation  # the viewer's end-to-end test (headless, driven by playwright-core from npm)
 )

@@ -1,0 +1,34 @@
+#pragma once
+// Optimization tasks: a scenario on the embedded simulator plus a fitness, by name, for `kicklab optimize`
+// and the experiments. A task object lives in one process (a local worker or an MPI rank) and may keep its
+// simulator between trials, but each trial's outcome depends only on (x, seed): trials start from a fresh
+// scene, so any worker can run any trial.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "opt/optimizer.hpp"
+#include "opt/space.hpp"
+#include "opt/task_file.hpp"
+
+namespace kicklab::tasks {
+
+class OptimizationTask {
+ public:
+  virtual ~OptimizationTask() = default;
+  virtual std::string_view name() const = 0;
+  // One trial of the parameters x (in the order of the task file's search space).
+  virtual opt::TrialOutcome trial(const std::vector<double>& x, std::uint64_t seed) = 0;
+  // best.params: the parameters in the form the skill reads (a TOML layer of key = value lines, ...).
+  virtual std::string format_params(const opt::SearchSpace& space, const std::vector<double>& x) const = 0;
+};
+
+// The registered task names (`kicklab optimize --list`).
+std::vector<std::string> optimization_task_names();
+// The task a task file names, set up from its [settings] (OptError naming the file for an unknown task
+// or a bad setting) and checked against its search space (every parameter the task reads is there).
+std::unique_ptr<OptimizationTask> make_optimization_task(const opt::TaskFile& file);
+
+}  // namespace kicklab::tasks
