@@ -1,0 +1,119 @@
+// The MPI evaluator under a real mpirun (-np 3, oversubscribed): every trial once with the inline values,
+// a SIGKILLed worker rank and a hung one (both need --enable-recovery: without it OpenMPI aborts the job),
+// and -np 1 running inline. The test program is test_mpi_eval_prog (mpi_prog/main.cpp).
+#include <cstdio>
+#include <set>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "opt/eval/mpi_evaluator.hpp"
+#include "temp_file.hpp"
+
+namespace kicklab::opt {
+namespace {
+
+struct Launch {
+  int exit_code = -1;
+  std::string output;
+  nlohmann::json summary;
+};
+
+Launch launch(int ranks, const std::string& mode, const std::string& mpirun_options) {
+  const auto dir = kicklab::testing::unique_temp_path("mpi-" + mode);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  // `timeout` keeps a hung job from outliving the test; root needs the two OMPI_ALLOW variables.
+  const std::string command = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 timeout -s KILL 50 " +
+                              std::string(KICKLAB_MPIEXEC) + " --oversubscribe " + mpirun_options + " -np " +
+                              std::to_string(ranks) + " " + KICKLAB_MPI_EVAL_PROG + " " + mode + " " +
+                              dir.string() + " 2>&1";
+  Launch result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) result.output += buffer;
+  result.exit_code = ::pclose(pipe);
+  const auto at = result.output.find("SUMMARY ");
+  if (at != std::string::npos) {
+    const auto end = result.output.find('\n', at);
+    result.summary = nlohmann::json::parse(result.output.substr(at + 8, end - at - 8));
+  }
+  std::filesystem::remove_all(dir);
+  return result;
+}
+
+// Every (candidate, trial) once; attempts 2 for the victim when `victim_retried`.
+void expect_all_once(const nlohmann::json& s, bool victim_retried) {
+  ASSERT_TRUE(s.contains("trials"));
+  EXPECT_TRUE(s["equal_inline"].get<bool>());
+  std::set<std::pair<int, int>> seen;
+  for (const auto& t : s["trials"]) {
+    const int c = t["candidate"], trial = t["trial"];
+    EXPECT_TRUE(seen.insert({c, trial}).second);
+    const bool victim = c == s["victim"]["candidate"].get<int>() && trial == s["victim"]["trial"].get<int>();
+    EXPECT_EQ(t["attempts"].get<int>(), victim && victim_retried ? 2 : 1) << c << "/" << trial;
+    EXPECT_GE(t["worker"].get<int>(), 1);
+    EXPECT_LT(t["worker"].get<int>(), s["size"].get<int>());
+  }
+  EXPECT_EQ(seen.size(), 20u);
+}
+
+TEST(MpiEvaluator, ThreeRanksRunEveryTrialOnceWithTheInlineValues) {
+  const Launch run = launch(3, "plain", "");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  ASSERT_FALSE(run.summary.is_null()) << run.output;
+  EXPECT_TRUE(run.summary["launched"].get<bool>());
+  EXPECT_EQ(run.summary["size"], 3);
+  EXPECT_EQ(run.summary["workers"], 2);
+  EXPECT_EQ(run.summary["dead_ranks"], 0);
+  expect_all_once(run.summary, false);
+}
+
+TEST(MpiEvaluator, OneRankRunsInline) {
+  const Launch run = launch(1, "plain", "");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  ASSERT_FALSE(run.summary.is_null()) << run.output;
+  EXPECT_EQ(run.summary["workers"], 1);
+  EXPECT_TRUE(run.summary["equal_inline"].get<bool>());
+  for (const auto& t : run.summary["trials"]) EXPECT_EQ(t["worker"], 0);
+}
+
+TEST(MpiEvaluator, AKilledRankHasItsTrialRunByAnother) {
+  const Launch run = launch(3, "kill", "--enable-recovery");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  ASSERT_FALSE(run.summary.is_null()) << run.output;
+  EXPECT_EQ(run.summary["dead_ranks"], 1);
+  EXPECT_EQ(run.summary["warning"], "");
+  expect_all_once(run.summary, true);
+  EXPECT_LT(run.summary["seconds"].get<double>(), 10.0);  // found gone at once, not after the 20 s timeout
+}
+
+TEST(MpiEvaluator, AHungRankIsGivenUpAfterTheTimeout) {
+  const Launch run = launch(3, "hang", "--enable-recovery");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  ASSERT_FALSE(run.summary.is_null()) << run.output;
+  EXPECT_EQ(run.summary["dead_ranks"], 1);
+  EXPECT_EQ(run.summary["stuck_ranks"], 0);  // same host: killed, so MPI_Finalize does not wait for it
+  expect_all_once(run.summary, true);
+  EXPECT_LT(run.summary["seconds"].get<double>(), 10.0);  // the 20 s sleep cut at the 1 s timeout
+}
+
+TEST(MpiEvaluator, WithoutRecoveryAKilledRankAbortsTheJob) {
+  // OpenMPI 4.1's default, documented in mpi_evaluator.hpp: mpirun aborts the whole job (rank 0 may or
+  // may not print its summary first: these trials take microseconds, the abort some milliseconds).
+  const Launch run = launch(3, "kill", "");
+  EXPECT_NE(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("exited on signal 9"), std::string::npos) << run.output;
+}
+
+TEST(MpiEvaluator, NotLaunchedWithoutMpirun) {
+  // ctest does not start this test under mpirun, so the plain binary never needs MPI.
+  EXPECT_FALSE(mpi_launched());
+  EXPECT_EQ(mpi_recovery_warning(), "");
+}
+
+}  // namespace
+}  // namespace kicklab::opt

@@ -1,0 +1,77 @@
+// test_mpi_eval_prog MODE DIR: rank 0 evaluates a synthetic batch with MpiEvaluator, the other ranks run
+// run_mpi_worker; rank 0 prints one line "SUMMARY {json}" (every trial's attempts and rank, and whether
+// the values equal the inline evaluator's). MODE: plain | kill (the worker running trial 1 of candidate 3
+// is SIGKILLed the first time) | hang (it sleeps far past the timeout the first time).
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "opt/eval/inline_evaluator.hpp"
+#include "opt/eval/mpi_evaluator.hpp"
+#include "synthetic_trials.hpp"
+
+namespace {
+
+constexpr std::uint64_t run_seed = 99;
+constexpr int candidate_count = 5;
+constexpr int trials_per_candidate = 4;
+constexpr std::size_t victim_candidate = 2;
+constexpr int victim_trial = 1;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace kicklab;
+  if (argc != 3) {
+    std::cerr << "usage: test_mpi_eval_prog plain|kill|hang DIR\n";
+    return 2;
+  }
+  const std::string mode = argv[1];
+  const auto candidates = testing::synthetic_candidates(candidate_count, trials_per_candidate);
+  testing::Faults faults;
+  faults.dir = argv[2];
+  faults.hang_s = 20.0;
+  const std::uint64_t victim = opt::trial_seed(run_seed, candidates[victim_candidate].id, victim_trial);
+  if (mode == "kill") faults.kill_seed = victim;
+  if (mode == "hang") faults.hang_seed = victim;
+  const opt::TrialFunction trial = testing::synthetic_trial(faults);
+
+  const bool launched = opt::mpi_launched();
+  opt::MpiSession mpi(argc, argv);
+  if (mpi.rank() > 0) return opt::run_mpi_worker(trial);
+
+  nlohmann::json summary;
+  {
+    opt::PoolSettings settings;
+    settings.timeout_s = mode == "hang" ? 1.0 : 20.0;
+    opt::MpiEvaluator evaluator(trial, settings);
+    const auto start = std::chrono::steady_clock::now();
+    const auto got = evaluator.evaluate(candidates, run_seed);
+    summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    opt::InlineEvaluator reference(testing::synthetic_trial());
+    const auto want = reference.evaluate(candidates, run_seed);
+    bool equal = got.has_value();
+    nlohmann::json trials = nlohmann::json::array();
+    for (std::size_t c = 0; got && c < candidates.size(); ++c)
+      for (std::size_t t = 0; t < got->records[c].size(); ++t) {
+        equal = equal && got->evaluations[c].outcomes[t].value == want->evaluations[c].outcomes[t].value &&
+                got->evaluations[c].outcomes[t].success == want->evaluations[c].outcomes[t].success;
+        trials.push_back({{"candidate", c}, {"trial", t}, {"attempts", got->records[c][t].attempts},
+                          {"worker", got->records[c][t].worker}});
+      }
+    summary["launched"] = launched;
+    summary["size"] = mpi.size();
+    summary["workers"] = evaluator.workers();
+    summary["equal_inline"] = equal;
+    summary["trials"] = trials;
+    summary["dead_ranks"] = evaluator.dead_ranks();
+    summary["stuck_ranks"] = evaluator.stuck_ranks();
+    summary["dropped_replies"] = evaluator.dropped_replies();
+    summary["victim"] = {{"candidate", victim_candidate}, {"trial", victim_trial}};
+    summary["warning"] = opt::mpi_recovery_warning();
+  }
+  std::cout << "SUMMARY " << summary.dump() << std::endl;
+  return 0;
+}
