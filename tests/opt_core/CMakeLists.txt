@@ -1,0 +1,1 @@
+kicklab_test(opt_core DEPS kicklab_opt)

@@ -1,0 +1,1 @@
+kicklab_test(opt_evolution DEPS kicklab_opt_evolution)
