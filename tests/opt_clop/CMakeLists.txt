@@ -1,0 +1,1 @@
+kicklab_test(opt_clop DEPS kicklab_opt_clop)
