@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <set>
 #include <filesystem>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -31,6 +32,10 @@ Launch launch(int ranks, const std::string& mode, const std::string& mpirun_opti
                               std::to_string(ranks) + " " + KICKLAB_MPI_EVAL_PROG + " " + mode + " " +
                               dir.string() + " 2>&1";
   Launch result;
+  if (std::string(KICKLAB_MPIEXEC).empty()) {
+    ADD_FAILURE() << "CMake found no mpirun (MPIEXEC_EXECUTABLE): install openmpi-bin";
+    return result;
+  }
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
   char buffer[4096];
@@ -107,6 +112,33 @@ TEST(MpiEvaluator, WithoutRecoveryAKilledRankAbortsTheJob) {
   const Launch run = launch(3, "kill", "");
   EXPECT_NE(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("exited on signal 9"), std::string::npos) << run.output;
+}
+
+TEST(MpiEvaluator, StopAbandonsABatchAndItsLateRepliesAreDropped) {
+  const Launch run = launch(3, "stop", "");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  ASSERT_FALSE(run.summary.is_null()) << run.output;
+  EXPECT_TRUE(run.summary["stopped"].get<bool>());
+  EXPECT_LT(run.summary["stop_seconds"].get<double>(), 0.25);  // stopped at 0.1 s, before the 0.3 s trials
+  EXPECT_EQ(run.summary["dropped_replies"], 2);                 // the two trials in flight at the stop
+  EXPECT_EQ(run.summary["dead_ranks"], 0);
+  expect_all_once(run.summary, false);  // the batch again, whole, on the same ranks
+  // Dynamic hand-out: both worker ranks ran trials of 0.3 s (20 of them: 3 s on two ranks, 6 s on one).
+  std::set<int> ranks;
+  for (const auto& t : run.summary["trials"]) ranks.insert(t["worker"].get<int>());
+  EXPECT_EQ(ranks, (std::set<int>{1, 2}));
+  std::cout << "20 trials of 0.3 s on 2 ranks: " << run.summary["seconds"].get<double>() << " s\n";
+}
+
+TEST(MpiEvaluator, CostPerTrialRoundTrip) {
+  const Launch run = launch(3, "bench", "");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  ASSERT_FALSE(run.summary.is_null()) << run.output;
+  EXPECT_TRUE(run.summary["equal_inline"].get<bool>());
+  const double us = run.summary["us_per_trial"].get<double>();
+  std::cout << "MPI: " << us << " us per trivial trial over 2 worker ranks\n";
+  ::testing::Test::RecordProperty("mpi_us_per_trial", std::to_string(us));
+  EXPECT_LT(us, 5000.0);  // naps of idle_nap_s between probes bound it; far below a trial's seconds
 }
 
 TEST(MpiEvaluator, NotLaunchedWithoutMpirun) {

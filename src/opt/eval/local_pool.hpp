@@ -1,6 +1,8 @@
 #pragma once
 // Usage (build the task first, so every worker inherits it with its own in-process simulator):
-//   LocalPoolEvaluator eval(trial, jobs, PoolSettings{.timeout_s = 120, .max_attempts = 3});
+//   PoolSettings settings;  // (fields assigned one by one: a partial designated initializer warns)
+//   settings.timeout_s = 120;
+//   LocalPoolEvaluator eval(trial, jobs, settings);
 //   auto batch = eval.evaluate(candidates, run_seed, &stop);  // std::nullopt when stopped
 //
 // J worker PROCESSES forked from the caller in the constructor (and again to replace one). Each trial is

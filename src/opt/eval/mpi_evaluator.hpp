@@ -2,8 +2,8 @@
 // Usage (`mpirun --enable-recovery -np N kicklab optimize ...`; rank 0 optimizes, ranks > 0 run trials):
 //   if (mpi_launched()) {
 //     MpiSession mpi(argc, argv);
-//     if (mpi.rank() > 0) return run_mpi_worker(trial);       // until rank 0's stop message
-//     MpiEvaluator eval(trial, PoolSettings{.timeout_s = 120});  // with size 1: trials run inline
+//     if (mpi.rank() > 0) return run_mpi_worker(trial, settings);  // until rank 0's stop message
+//     MpiEvaluator eval(trial, settings);                      // with size 1: trials run inline
 //     ... run_optimization(..., eval, ...);
 //   }                                                           // ~MpiEvaluator stops the workers
 // The plain `kicklab` (no mpirun) never calls MPI_Init: mpi_launched() is false there.

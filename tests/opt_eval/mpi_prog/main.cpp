@@ -1,8 +1,12 @@
 // test_mpi_eval_prog MODE DIR: rank 0 evaluates a synthetic batch with MpiEvaluator, the other ranks run
 // run_mpi_worker; rank 0 prints one line "SUMMARY {json}" (every trial's attempts and rank, and whether
 // the values equal the inline evaluator's). MODE: plain | kill (the worker running trial 1 of candidate 3
-// is SIGKILLed the first time) | hang (it sleeps far past the timeout the first time).
+// is SIGKILLed the first time) | hang (it sleeps far past the timeout the first time) | stop (trials of
+// 0.3 s; the first batch is stopped after 0.1 s, then the same batch runs whole) | bench (one candidate of
+// bench_trials trivial trials: the cost of a trial's round trip).
+#include <atomic>
 #include <chrono>
+#include <thread>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -19,6 +23,9 @@ constexpr int candidate_count = 5;
 constexpr int trials_per_candidate = 4;
 constexpr std::size_t victim_candidate = 2;
 constexpr int victim_trial = 1;
+constexpr double stop_trial_s = 0.3;
+constexpr double stop_after_s = 0.1;
+constexpr int bench_trials = 3000;
 
 }  // namespace
 
@@ -29,13 +36,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string mode = argv[1];
-  const auto candidates = testing::synthetic_candidates(candidate_count, trials_per_candidate);
+  const auto candidates = mode == "bench" ? std::vector<kicklab::opt::Candidate>{{1, {0.5, -0.25}, bench_trials}}
+                                          : testing::synthetic_candidates(candidate_count, trials_per_candidate);
   testing::Faults faults;
   faults.dir = argv[2];
   faults.hang_s = 20.0;
   const std::uint64_t victim = opt::trial_seed(run_seed, candidates[victim_candidate].id, victim_trial);
   if (mode == "kill") faults.kill_seed = victim;
   if (mode == "hang") faults.hang_seed = victim;
+  if (mode == "stop") faults.sleep_s = stop_trial_s;
   const opt::TrialFunction trial = testing::synthetic_trial(faults);
 
   const bool launched = opt::mpi_launched();
@@ -47,6 +56,18 @@ int main(int argc, char** argv) {
     opt::PoolSettings settings;
     settings.timeout_s = mode == "hang" ? 1.0 : 20.0;
     opt::MpiEvaluator evaluator(trial, settings);
+    if (mode == "stop") {
+      std::atomic<bool> stop{false};
+      std::thread stopper([&stop] {
+        std::this_thread::sleep_for(std::chrono::duration<double>(stop_after_s));
+        stop = true;
+      });
+      const auto stop_start = std::chrono::steady_clock::now();
+      summary["stopped"] = !evaluator.evaluate(candidates, run_seed, &stop).has_value();
+      summary["stop_seconds"] =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - stop_start).count();
+      stopper.join();
+    }
     const auto start = std::chrono::steady_clock::now();
     const auto got = evaluator.evaluate(candidates, run_seed);
     summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -69,6 +90,7 @@ int main(int argc, char** argv) {
     summary["dead_ranks"] = evaluator.dead_ranks();
     summary["stuck_ranks"] = evaluator.stuck_ranks();
     summary["dropped_replies"] = evaluator.dropped_replies();
+    summary["us_per_trial"] = summary["seconds"].get<double>() / static_cast<double>(got ? got->records[0].size() : 1) * 1e6;
     summary["victim"] = {{"candidate", victim_candidate}, {"trial", victim_trial}};
     summary["warning"] = opt::mpi_recovery_warning();
   }
