@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -226,6 +227,22 @@ TEST(LocalPool, LeavesNoProcessBehind) {
     std::filesystem::remove_all(dir);
   }
   EXPECT_TRUE(no_children_left());
+}
+
+TEST(LocalPool, TwoPoolsAtOnceShutDownOnEof) {
+  // The second pool's workers must not hold the first pool's sockets open: the first pool's workers then
+  // exit on EOF at once instead of waiting out the grace period for SIGKILL.
+  PoolSettings patient = settings(30);
+  patient.exit_grace_s = 10.0;
+  auto first = std::make_unique<LocalPoolEvaluator>(synthetic_trial(), 2, patient);
+  LocalPoolEvaluator second(synthetic_trial(), 2, patient);
+  ASSERT_TRUE(first->evaluate(synthetic_candidates(2, 2), run_seed));
+  ASSERT_TRUE(second.evaluate(synthetic_candidates(2, 2), run_seed));
+  const auto start = std::chrono::steady_clock::now();
+  first.reset();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 5.0);
+  ASSERT_TRUE(second.evaluate(synthetic_candidates(2, 2), run_seed));
 }
 
 TEST(LocalPool, CostPerTrialThroughTheSocket) {

@@ -9,6 +9,8 @@
 #include <cerrno>
 #include <csignal>
 #include <cstring>
+#include <mutex>
+#include <set>
 #include <thread>
 #include <utility>
 
@@ -42,6 +44,29 @@ std::string describe_exit(int status) {
   return "ended";
 }
 
+// The evaluator's ends of every worker socket in this process, of every pool: a worker forked for one pool
+// must not hold another pool's socket open, or that pool's workers would never see EOF at its shutdown.
+std::mutex parent_ends_mutex;
+std::set<int> parent_ends;
+
+void register_parent_end(int fd) {
+  std::lock_guard lock(parent_ends_mutex);
+  parent_ends.insert(fd);
+}
+
+void close_parent_end(int fd) {
+  {
+    std::lock_guard lock(parent_ends_mutex);
+    parent_ends.erase(fd);
+  }
+  ::close(fd);
+}
+
+std::vector<int> all_parent_ends() {
+  std::lock_guard lock(parent_ends_mutex);
+  return {parent_ends.begin(), parent_ends.end()};
+}
+
 std::string worker_name(std::size_t slot, pid_t pid) {
   return "worker " + std::to_string(slot + 1) + " (pid " + std::to_string(pid) + ")";
 }
@@ -60,7 +85,7 @@ LocalPoolEvaluator::LocalPoolEvaluator(TrialFunction trial, int jobs, PoolSettin
 LocalPoolEvaluator::~LocalPoolEvaluator() {
   // EOF first: an idle worker exits by itself; one stuck in a trial is killed after the grace period.
   for (Slot& slot : slots_) {
-    if (slot.fd >= 0) ::close(slot.fd);
+    if (slot.fd >= 0) close_parent_end(slot.fd);
     slot.fd = -1;
   }
   const auto deadline = Clock::now() + std::chrono::duration<double>(settings_.exit_grace_s);
@@ -91,6 +116,7 @@ void LocalPoolEvaluator::spawn(std::size_t slot) {
   int fds[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
     throw OptError(std::string("local pool: socketpair: ") + std::strerror(errno));
+  const std::vector<int> others = all_parent_ends();  // copied before fork: no lock taken in the child
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
@@ -100,11 +126,11 @@ void LocalPoolEvaluator::spawn(std::size_t slot) {
   if (pid == 0) {
     ::close(fds[0]);
     // The other workers' sockets must not stay open here, or their EOF would never be seen.
-    for (const Slot& other : slots_)
-      if (other.fd >= 0) ::close(other.fd);
+    for (int fd : others) ::close(fd);
     worker_main(fds[1]);
   }
   ::close(fds[1]);
+  register_parent_end(fds[0]);
   Slot& s = slots_[slot];
   s = Slot{};
   s.pid = pid;
@@ -134,7 +160,7 @@ void LocalPoolEvaluator::kill_worker(std::size_t slot) {
     ::kill(s.pid, SIGKILL);
     wait_for(s.pid);
   }
-  if (s.fd >= 0) ::close(s.fd);  // with it goes anything the dead worker had sent
+  if (s.fd >= 0) close_parent_end(s.fd);  // with it goes anything the dead worker had sent
   s = Slot{};
 }
 

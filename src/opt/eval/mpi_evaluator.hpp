@@ -20,6 +20,9 @@
 // included, exit 137). `mpirun --enable-recovery` (or OMPI_MCA_orte_enable_recovery=1) keeps the other
 // ranks running and mpirun exits 0 once they finalize; `--mca orte_abort_on_non_zero_status 0` also keeps
 // them running but mpirun then never exits. mpi_recovery_warning() says so at start when it is missing.
+// Ctrl-C (SIGINT or SIGTERM to mpirun) reaches every rank as SIGTERM, then SIGKILL 1 s later
+// (--mca odls_base_sigkill_timeout N for more): rank 0's stop handler has that second; the checkpoint of
+// the last tell() is already on disk, so --resume goes on from it.
 // Under Slurm: `srun --kill-on-bad-exit=0 -n N kicklab optimize ...` keeps the step going when a task dies.
 // A rank that hangs forever on another host keeps MPI_Finalize waiting: call MpiSession::abort() then
 // (stuck_ranks() > 0), after the run folder is written.
