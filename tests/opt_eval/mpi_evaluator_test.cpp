@@ -106,6 +106,26 @@ TEST(MpiEvaluator, AHungRankIsGivenUpAfterTheTimeout) {
   EXPECT_LT(run.summary["seconds"].get<double>(), 10.0);  // the 20 s sleep cut at the 1 s timeout
 }
 
+TEST(MpiEvaluator, ALateReplyFromARankGivenUpIsDropped) {
+  // Without --enable-recovery rank 0 does not kill the slow rank (that would abort the job): it is given up
+  // after the 1 s timeout, its trial runs on the other rank, and its reply at 2 s is dropped.
+  const Launch run = launch(3, "late", "");
+  ASSERT_EQ(run.exit_code, 0) << run.output;  // it got the stop message when it woke: MPI_Finalize ended
+  ASSERT_FALSE(run.summary.is_null()) << run.output;
+  EXPECT_EQ(run.summary["dead_ranks"], 1);
+  EXPECT_EQ(run.summary["stuck_ranks"], 1);
+  EXPECT_EQ(run.summary["dropped_replies"], 1);
+  expect_all_once(run.summary, true);
+  // The later batches went only to the rank still alive.
+  ASSERT_EQ(run.summary["later_workers"].size(), 1u);
+  const int dead = run.summary["later_workers"][0].get<int>() == 1 ? 2 : 1;
+  for (const auto& t : run.summary["trials"]) {
+    if (t["attempts"] == 2) {
+      EXPECT_NE(t["worker"].get<int>(), dead);
+    }
+  }
+}
+
 TEST(MpiEvaluator, WithoutRecoveryAKilledRankAbortsTheJob) {
   // OpenMPI 4.1's default, documented in mpi_evaluator.hpp: mpirun aborts the whole job (rank 0 may or
   // may not print its summary first: these trials take microseconds, the abort some milliseconds).

@@ -271,8 +271,10 @@ MpiEvaluator::MpiEvaluator(TrialFunction trial, PoolSettings settings) : state_(
 MpiEvaluator::~MpiEvaluator() {
   State& s = *state_;
   std::vector<MPI_Request> stops;
+  // Also to ranks given up for dead but not killed: one that was only slow gets it when it wakes and ends,
+  // instead of keeping MPI_Finalize waiting.
   for (int r = 1; r < s.size; ++r) {
-    if (s.ranks[r].dead) continue;
+    if (s.ranks[r].killed) continue;
     MPI_Request request = MPI_REQUEST_NULL;
     if (MPI_Isend(nullptr, 0, MPI_BYTE, r, tag_stop, MPI_COMM_WORLD, &request) == MPI_SUCCESS)
       stops.push_back(request);

@@ -64,7 +64,7 @@ int run_mpi_worker(const TrialFunction& trial, const PoolSettings& settings = {}
 class MpiEvaluator : public Evaluator {
  public:
   explicit MpiEvaluator(TrialFunction trial, PoolSettings settings = {});
-  ~MpiEvaluator() override;  // sends the stop message to every rank not dead
+  ~MpiEvaluator() override;  // sends the stop message to every rank we did not kill
   MpiEvaluator(const MpiEvaluator&) = delete;
   MpiEvaluator& operator=(const MpiEvaluator&) = delete;
 

@@ -3,13 +3,16 @@
 // the values equal the inline evaluator's). MODE: plain | kill (the worker running trial 1 of candidate 3
 // is SIGKILLed the first time) | hang (it sleeps far past the timeout the first time) | stop (trials of
 // 0.3 s; the first batch is stopped after 0.1 s, then the same batch runs whole) | bench (one candidate of
-// bench_trials trivial trials: the cost of a trial's round trip).
+// bench_trials trivial trials: the cost of a trial's round trip) | late (run without --enable-recovery, so
+// the rank that sleeps past the timeout is given up but not killed: its reply comes while later batches
+// run and must be dropped).
 #include <atomic>
 #include <chrono>
 #include <thread>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "opt/eval/inline_evaluator.hpp"
@@ -26,6 +29,8 @@ constexpr int victim_trial = 1;
 constexpr double stop_trial_s = 0.3;
 constexpr double stop_after_s = 0.1;
 constexpr int bench_trials = 3000;
+constexpr double late_hang_s = 2.0;
+constexpr double late_wait_s = 10.0;
 
 }  // namespace
 
@@ -43,7 +48,8 @@ int main(int argc, char** argv) {
   faults.hang_s = 20.0;
   const std::uint64_t victim = opt::trial_seed(run_seed, candidates[victim_candidate].id, victim_trial);
   if (mode == "kill") faults.kill_seed = victim;
-  if (mode == "hang") faults.hang_seed = victim;
+  if (mode == "hang" || mode == "late") faults.hang_seed = victim;
+  if (mode == "late") faults.hang_s = late_hang_s;
   if (mode == "stop") faults.sleep_s = stop_trial_s;
   const opt::TrialFunction trial = testing::synthetic_trial(faults);
 
@@ -54,7 +60,7 @@ int main(int argc, char** argv) {
   nlohmann::json summary;
   {
     opt::PoolSettings settings;
-    settings.timeout_s = mode == "hang" ? 1.0 : 20.0;
+    settings.timeout_s = mode == "hang" || mode == "late" ? 1.0 : 20.0;
     opt::MpiEvaluator evaluator(trial, settings);
     if (mode == "stop") {
       std::atomic<bool> stop{false};
@@ -82,6 +88,19 @@ int main(int argc, char** argv) {
         trials.push_back({{"candidate", c}, {"trial", t}, {"attempts", got->records[c][t].attempts},
                           {"worker", got->records[c][t].worker}});
       }
+    if (mode == "late") {
+      // Batches on the one rank left until the given-up rank's late reply has come (and been dropped).
+      const auto wait_start = std::chrono::steady_clock::now();
+      std::set<int> later_workers;
+      std::uint64_t later_seed = run_seed;
+      while (evaluator.dropped_replies() == 0 &&
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_start).count() < late_wait_s) {
+        const auto later = evaluator.evaluate(candidates, ++later_seed);
+        for (const auto& records : later->records)
+          for (const auto& r : records) later_workers.insert(r.worker);
+      }
+      summary["later_workers"] = later_workers;
+    }
     summary["launched"] = launched;
     summary["size"] = mpi.size();
     summary["workers"] = evaluator.workers();
