@@ -3,6 +3,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <utility>
 
 namespace kicklab::opt {
 
@@ -24,13 +25,15 @@ std::string required_string(const toml::table& t, const std::string& key, const 
   return *n->value<std::string>();
 }
 
-toml::table optional_table(const toml::table& t, const std::string& key, const std::string& origin) {
-  const toml::node* n = t.get(key);
+// Moved out of the parsed root, not copied: toml++ copies drop the source regions, and the optimizers'
+// and tasks' settings parsers name the line of a bad key from them.
+toml::table optional_table(toml::table& t, const std::string& key, const std::string& origin) {
+  toml::node* n = t.get(key);
   if (!n) return {};
   if (!n->is_table()) {
     throw OptError(origin + ":" + std::to_string(n->source().begin.line) + ": '" + key + "' must be a table");
   }
-  return *n->as_table();
+  return std::move(*n->as_table());
 }
 
 }  // namespace

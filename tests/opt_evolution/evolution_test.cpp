@@ -173,6 +173,9 @@ TEST(EvolutionSettings, BadKeysAndValuesNameTheOriginLineAndKey) {
   expect_error("max_evaluations = -1\n", "max_evaluations must be a whole number");
   expect_error("generator = \"cmaes\"\n", "unknown generator 'cmaes'");
   expect_error("generator_settings = 3\n", "generator_settings must be a table");
+  // The generator's (CLOP's) own keys are checked with the settings, naming their line.
+  expect_error("alpha = 3\n[generator_settings]\nH = -1.0\n", "clop");
+  expect_error("alpha = 3\n[generator_settings]\noutcome = \"wins\"\n", "tasks/kick.toml:3: clop setting 'outcome'");
 }
 
 TEST(EvolutionSettings, TheDefaultGeneratorIsClopWithRealOutcomesAndItsSettingsAreChecked) {

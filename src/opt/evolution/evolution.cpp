@@ -62,6 +62,7 @@ json space_json(const SearchSpace& space) {
 
 EvolutionSettings EvolutionSettings::from_toml(const toml::table& table, const std::string& origin) {
   EvolutionSettings s;
+  const toml::table* generator_table = nullptr;
   for (const auto& [key_view, node] : table) {
     const std::string key(key_view.str());
     const std::string where = key_where(origin, node, key);
@@ -85,10 +86,16 @@ EvolutionSettings EvolutionSettings::from_toml(const toml::table& table, const s
     } else if (key == "generator_settings") {
       if (!node.is_table()) throw OptError(where + " must be a table");
       s.generator_settings = *node.as_table();
+      generator_table = node.as_table();
     } else {
       throw OptError(where + ": unknown key (alpha, beta, gamma, success_rate, max_evaluations, generator, "
                              "generator_settings)");
     }
+  }
+  // The generator's settings are checked here, where the table still has its lines (a toml++ copy, as
+  // EvolutionSettings keeps, has none).
+  if (generator_table && s.generator == "clop") {
+    (void)ClopSettings::from_toml(*generator_table, origin);
   }
   return s;
 }
@@ -97,7 +104,7 @@ std::unique_ptr<Optimizer> make_evolution_generator(const std::string& name, con
                                                     const toml::table& settings, int trials,
                                                     std::uint64_t seed, const std::string& origin) {
   if (name == "clop") {
-    ClopSettings clop = ClopSettings::from_toml(settings, origin + " [optimizer_settings.evolution.generator_settings]");
+    ClopSettings clop = ClopSettings::from_toml(settings, origin);
     // The paper's CLOP learns kick distances: real-valued outcomes unless the settings say otherwise.
     if (!settings.contains("outcome")) clop.outcome = ClopSettings::Outcome::Real;
     return std::make_unique<Clop>(space, clop, trials, seed);
@@ -257,6 +264,8 @@ nlohmann::json Evolution::save() const {
 }
 
 void Evolution::restore(const nlohmann::json& state) {
+  // Everything is read and checked before anything changes, so a refused state leaves this evolution as
+  // it was (up to the generator's own restore, last).
   try {
     if (!state.is_object() || state.value("optimizer", "") != "evolution") {
       throw OptError("state: not an evolution state");
@@ -267,44 +276,52 @@ void Evolution::restore(const nlohmann::json& state) {
       throw OptError("state: an evolution generating with '" + state.at("generator_name").get<std::string>() +
                      "', this one with '" + std::string(generator_->name()) + "'");
     }
-    if (state.at("mid_batch").get<bool>()) {
+    EvolutionSettings settings = settings_;
+    const json& st = state.at("settings");
+    settings.pick_out.alpha = st.at("alpha").get<double>();
+    settings.pick_out.beta = st.at("beta").get<double>();
+    settings.pick_out.gamma = st.at("gamma").get<double>();
+    settings.pick_out.success_rate = st.at("success_rate").get<double>();
+    settings.max_evaluations = st.at("max_evaluations").get<long>();
+    const auto next_id = state.at("next_id").get<std::uint64_t>();
+    const auto evaluations = state.at("evaluations").get<long>();
+    std::vector<double> best_x = state.at("best_x").get<std::vector<double>>();
+    if (best_x.size() != space_.size()) throw OptError("state: best_x of the wrong dimension");
+    std::optional<Nu> best_nu;
+    if (!state.at("best_nu").is_null()) best_nu = nu_from_json(state.at("best_nu"));
+    const bool exhausted = state.at("generator_exhausted").get<bool>();
+    const bool mid_batch = state.at("mid_batch").get<bool>();
+    std::vector<Candidate> batch;
+    std::vector<Evaluation> batch_results;
+    if (mid_batch) {
+      for (const json& c : state.at("batch")) batch.push_back(candidate_from_json(c));
+      for (const json& e : state.at("batch_results")) batch_results.push_back(evaluation_from_json(e));
+      if (batch_results.size() >= batch.size()) throw OptError("state: a finished batch marked in progress");
+    }
+    const json& generator_state = state.at("generator");
+
+    generator_->restore(generator_state);
+    if (mid_batch) {
       // Reasked from the same state, the generator must give the saved batch again (it is deterministic).
-      std::vector<Candidate> saved;
-      for (const json& c : state.at("batch")) saved.push_back(candidate_from_json(c));
-      generator_->restore(state.at("generator"));
-      std::vector<Candidate> again = generator_->ask();
-      if (again.size() != saved.size()) throw OptError("state: the generator does not ask its saved batch again");
-      for (std::size_t i = 0; i < saved.size(); ++i) {
-        if (again[i].id != saved[i].id || again[i].x != saved[i].x || again[i].trials != saved[i].trials) {
-          throw OptError("state: the generator does not ask its saved batch again");
-        }
+      const std::vector<Candidate> again = generator_->ask();
+      bool same = again.size() == batch.size();
+      for (std::size_t i = 0; same && i < batch.size(); ++i) {
+        same = again[i].id == batch[i].id && again[i].x == batch[i].x && again[i].trials == batch[i].trials;
       }
-      batch_results_.clear();
-      for (const json& e : state.at("batch_results")) batch_results_.push_back(evaluation_from_json(e));
-      if (batch_results_.size() >= saved.size()) throw OptError("state: a finished batch marked in progress");
-      generator_before_batch_ = state.at("generator");
-      batch_ = std::move(saved);
-      served_ = batch_results_.size();
+      if (!same) throw OptError("state: the generator does not ask its saved batch again");
+      generator_before_batch_ = generator_state;
     } else {
-      generator_->restore(state.at("generator"));
-      batch_.clear();
-      batch_results_.clear();
-      served_ = 0;
       generator_before_batch_ = json();
     }
-    const json& st = state.at("settings");
-    settings_.pick_out.alpha = st.at("alpha").get<double>();
-    settings_.pick_out.beta = st.at("beta").get<double>();
-    settings_.pick_out.gamma = st.at("gamma").get<double>();
-    settings_.pick_out.success_rate = st.at("success_rate").get<double>();
-    settings_.max_evaluations = st.at("max_evaluations").get<long>();
-    next_id_ = state.at("next_id").get<std::uint64_t>();
-    evaluations_ = state.at("evaluations").get<long>();
-    best_x_ = state.at("best_x").get<std::vector<double>>();
-    if (best_x_.size() != space_.size()) throw OptError("state: best_x of the wrong dimension");
-    best_nu_.reset();
-    if (!state.at("best_nu").is_null()) best_nu_ = nu_from_json(state.at("best_nu"));
-    generator_exhausted_ = state.at("generator_exhausted").get<bool>();
+    settings_ = std::move(settings);
+    next_id_ = next_id;
+    evaluations_ = evaluations;
+    best_x_ = std::move(best_x);
+    best_nu_ = best_nu;
+    generator_exhausted_ = exhausted;
+    served_ = batch_results.size();
+    batch_ = std::move(batch);
+    batch_results_ = std::move(batch_results);
     outstanding_.reset();
   } catch (const json::exception& e) {
     throw OptError(std::string("state: a malformed evolution state (") + e.what() + ")");
