@@ -1,6 +1,7 @@
 // The local worker pool: same values as inline, trials in parallel, a killed or hung worker replaced with
 // its trial run once more, a throwing trial named, stop, no zombies, and the socket's cost per trial.
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -178,6 +179,30 @@ TEST(LocalPool, ATrialThatKeepsThrowingFailsTheBatchByName) {
   // The pool is still usable.
   const auto fine = synthetic_candidates(2, 2);
   ASSERT_TRUE(pool.evaluate(fine, run_seed));
+}
+
+TEST(LocalPool, ATrialThatAlwaysKillsItsWorkerFailsTheBatchByName) {
+  const auto candidates = synthetic_candidates(2, 2);
+  const std::uint64_t deadly = trial_seed(run_seed, candidates[0].id, 1);
+  const TrialFunction crash = [deadly](const std::vector<double>& x, std::uint64_t seed) {
+    if (seed == deadly) {
+      const rlimit no_core{0, 0};
+      ::setrlimit(RLIMIT_CORE, &no_core);  // a crash, without a core file in the build folder
+      std::raise(SIGSEGV);
+    }
+    return testing::synthetic_value(x, seed);
+  };
+  LocalPoolEvaluator pool(crash, 2, settings(30, 3));
+  try {
+    pool.evaluate(candidates, run_seed);
+    FAIL() << "no OptError";
+  } catch (const OptError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("trial 1 of candidate 1 failed 3 times"), std::string::npos) << what;
+    EXPECT_NE(what.find("killed by signal 11"), std::string::npos) << what;
+  }
+  EXPECT_EQ(pool.replacements(), 3);
+  EXPECT_EQ(pool.workers(), 2);
 }
 
 TEST(LocalPool, StopAbandonsTheBatchAndThePoolGoesOn) {
