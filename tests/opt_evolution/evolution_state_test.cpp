@@ -73,6 +73,24 @@ TEST(EvolutionState, RestoreInTheMiddleOfAGeneratorBatch) {
   EXPECT_EQ(dynamic_cast<const UniformGenerator&>(resumed.generator()).trials_told(), 16 * 3);
 }
 
+TEST(EvolutionState, RestoreInTheMiddleOfAClopBatch) {
+  const SyntheticKick kick;
+  const toml::table settings = toml::parse("[generator_settings]\nbatch = 3\n");
+  auto make = [&] { return Evolution(kick.space, EvolutionSettings::from_toml(settings, "t.toml"), 4, 8); };
+  Evolution original = make();
+  LoopRecord before;
+  testing::run_loop(original, kick, 1 + 3 * 10 + 1, 8, before);  // after the first refits, mid-batch
+  const nlohmann::json saved = original.save();
+  ASSERT_EQ(saved.at("mid_batch"), true);
+  Evolution resumed = make();
+  resumed.restore(through_text(saved));
+  LoopRecord a, b;
+  testing::run_loop(original, kick, 20, 8, a);
+  testing::run_loop(resumed, kick, 20, 8, b);
+  expect_same(a, b);
+  EXPECT_EQ(original.save().dump(), resumed.save().dump());
+}
+
 TEST(EvolutionState, BeforeAnyStep) {
   const SyntheticKick kick;
   Evolution fresh(kick.space, {}, 2, 4);
