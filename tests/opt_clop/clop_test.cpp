@@ -217,4 +217,29 @@ TEST(Clop, AskTellCostAt1000SamplesIn12D) {
               1e3 * total / kTimed, 1e3 * worst, kTimed, 1e3 * refresh, copy.terms().size());
   EXPECT_FALSE(clop.regression().terms().empty());
   EXPECT_GT(strength(clop.best()), strength(std::vector<double>(d, 0.0)));
+
+  // Refreshes at N = 4500 and N = 5000: the refresh is the only part whose cost grows with N (O(N T^2) per
+  // Newton step, T = 91 coefficients), and it comes after ~10% more trials (every ~450 evaluations here).
+  clop::Regression big(clop::QuadraticBasis(d, true), clop::RegressionSettings{});
+  auto add_points = [&](int count) {
+    for (int k = 0; k < count; ++k) {
+      std::vector<double> u(d);
+      for (double& v : u) v = 2.0 * uniform01(rng) - 1.0;
+      const bool win = f(u, rng) == 1.0;
+      big.add({u, 1, win ? 1 : 0, win ? 0 : 1, 0, 0.0, 0.0, 1.0});
+    }
+  };
+  auto timed_refresh = [&] {
+    const auto t1 = std::chrono::steady_clock::now();
+    big.localize();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  };
+  add_points(4500);
+  const double first = timed_refresh();
+  const long first_steps = big.newton_steps();
+  add_points(500);
+  const double second = timed_refresh();
+  std::printf("[clop d=12] refresh at N=4500 %.1f ms, %ld Newton steps; at N=5000 %.1f ms, %ld steps\n",
+              1e3 * first, first_steps, 1e3 * second, big.newton_steps() - first_steps);
+  EXPECT_FALSE(big.terms().empty());
 }

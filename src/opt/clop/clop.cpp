@@ -179,15 +179,23 @@ std::vector<Verdict> Clop::tell(const std::vector<Evaluation>& results) {
 
 bool Clop::done() const { return settings_.max_evaluations > 0 && evaluations_ >= settings_.max_evaluations; }
 
-std::vector<double> Clop::best_unit() const {
-  if (regression_.points().empty()) return space_.to_unit(space_.initial());
-  if (settings_.estimator == ClopSettings::Estimator::RegressionMax && !regression_.forms().empty()) {
-    if (auto top = regression_.forms().back().argmax()) {
-      if (inside_cube(*top) && regression_.log_weight_at(*top) >= kFullLogWeight) return *top;
-    }
-  }
+std::vector<double> Clop::sample_mean_unit() const {
   if (auto mean = regression_.weighted_mean()) return *mean;
   return space_.to_unit(space_.initial());
+}
+
+std::optional<std::vector<double>> Clop::regression_max_unit() const {
+  if (regression_.forms().empty()) return std::nullopt;
+  auto top = regression_.forms().back().argmax();
+  if (!top || !inside_cube(*top) || regression_.log_weight_at(*top) < kFullLogWeight) return std::nullopt;
+  return top;
+}
+
+std::vector<double> Clop::best_unit() const {
+  if (settings_.estimator == ClopSettings::Estimator::RegressionMax) {
+    if (auto top = regression_max_unit()) return *top;
+  }
+  return sample_mean_unit();
 }
 
 std::vector<double> Clop::best() const {

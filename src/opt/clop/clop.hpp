@@ -35,6 +35,7 @@
 // tell, "mean": mu of the latest weighting term (win_loss: a logit; real: outcome units; null before the
 // first fit), "samples": N trials so far}.
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -63,6 +64,11 @@ class Clop : public Optimizer {
   // For tests and the evolution: the model and the estimate in unit coordinates.
   const clop::Regression& regression() const { return regression_; }
   std::vector<double> best_unit() const;
+  // The two estimators on their own (best_unit() picks by settings): the weighted sample mean (the
+  // initial point before any sample), and the regression maximum when it is valid (concave model,
+  // maximum inside the cube with weight 1).
+  std::vector<double> sample_mean_unit() const;
+  std::optional<std::vector<double>> regression_max_unit() const;
   const ClopSettings& settings() const { return settings_; }
 
  private:

@@ -13,9 +13,11 @@ using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::Ro
 // log s(t) without overflow for large |t|.
 double log_logistic(double t) { return t >= 0.0 ? -std::log1p(std::exp(-t)) : t - std::log1p(std::exp(t)); }
 
-// Newton's method stops once the Newton decrement grad.H^-1.grad (twice the predicted gain in log
-// likelihood) is this small: far below any difference the weights or the sampler could see.
-constexpr double kNewtonDecrement = 1e-10;
+// Newton's method takes its last step once the Newton decrement grad.H^-1.grad (the squared distance to
+// the MAP in units of the posterior's deviation) is this small: Newton's quadratic convergence leaves the
+// result ~1e-8 of a deviation away, far below anything the weights or the sampler could see, and saves
+// the extra Hessian (the cost of a refresh) that would only confirm it.
+constexpr double kNewtonDecrement = 1e-4;
 constexpr int kNewtonMaxSteps = 50;
 // Step halvings before a Newton step is taken as it is (the log likelihood is concave, so a full step
 // almost always increases it; halving guards the first steps from theta = 0 on separable data).
@@ -216,6 +218,7 @@ Eigen::VectorXd Regression::fit(const Eigen::VectorXd& start) const {
     Eigen::MatrixXd hessian = prior;  // the opposite of the Hessian: lambda I + Phi' diag(h) Phi
     hessian.selfadjointView<Eigen::Lower>().rankUpdate(scaled.transpose());
     const Eigen::VectorXd newton = hessian.selfadjointView<Eigen::Lower>().ldlt().solve(gradient);
+    ++newton_steps_;
     const double decrement = gradient.dot(newton);
     double scale = 1.0;
     Eigen::VectorXd next = theta + newton;
@@ -245,7 +248,7 @@ void Regression::localize() {
     previous = total_weight();
     const MeanDeviation md = mean_and_deviation();
     if (!std::isfinite(md.deviation) || !(md.deviation > 0.0)) break;
-    theta = fit(theta);
+    theta = fit(theta);  // Newton from the previous iteration's MAP (from 0 for the first, as CLOP)
     terms_.push_back({theta, md.mean, settings_.height * md.deviation});
     forms_.push_back(basis_.form(theta));
     update_weights();

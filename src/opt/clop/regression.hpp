@@ -92,6 +92,8 @@ class Regression {
   // The fitted model's value of an outcome at u with the last term's theta: WinLoss the win rate
   // P(W) + P(D)/2 (CLOP's WinRate), Real the outcome; without terms, the plain mean outcome.
   double predicted_outcome(const std::vector<double>& u) const;
+  // Newton steps (Hessians) computed so far by fit(): the cost of the refreshes, for benchmarks.
+  long newton_steps() const { return newton_steps_; }
 
  private:
   void update_weights();
@@ -106,6 +108,7 @@ class Regression {
   std::vector<QuadraticForm> forms_;  // terms_' thetas as quadratic forms
   std::size_t trials_ = 0;
   int total_wins_ = 0, total_losses_ = 0;
+  mutable long newton_steps_ = 0;  // a counter, not state: fit() stays logically const
 };
 
 // s(t) = 1 / (1 + e^-t)
