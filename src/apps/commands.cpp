@@ -10,6 +10,7 @@ void register_replay_command(CLI::App& app);  // cmd_replay.cpp
 void register_view_command(CLI::App& app);    // cmd_view.cpp
 void register_snapshot_command(CLI::App& app);  // cmd_snapshot.cpp
 void register_agent_command(CLI::App& app);     // cmd_agent.cpp
+void register_plot_command(CLI::App& app);      // cmd_plot.cpp
 
 void register_commands(CLI::App& app) {
   register_server_command(app);
@@ -20,6 +21,7 @@ void register_commands(CLI::App& app) {
   register_view_command(app);
   register_snapshot_command(app);
   register_agent_command(app);
+  register_plot_command(app);
 }
 
 }  // namespace kicklab::apps
