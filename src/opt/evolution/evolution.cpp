@@ -21,8 +21,11 @@ double setting_number(const toml::node& node, const std::string& where) {
   throw OptError(where + " must be a finite number");
 }
 
+// "origin:line: optimizer_settings.evolution.key" (no line for a table built in code or copied: toml++
+// copies carry no source).
 std::string key_where(const std::string& origin, const toml::node& node, const std::string& key) {
-  return origin + ":" + std::to_string(node.source().begin.line) + ": optimizer_settings.evolution." + key;
+  const auto line = node.source().begin.line;
+  return origin + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": optimizer_settings.evolution." + key;
 }
 
 json nu_json(const Nu& nu) { return json{{"s", nu.s}, {"m", nu.m}, {"sigma", nu.sigma}}; }

@@ -16,11 +16,12 @@
 // - multipleTrials: every ask() returns ONE candidate with trials = k; the evaluator runs the k trials (in
 //   parallel) and tell() gets their outcomes.
 // - What the generator is told: each trial outcome as one real-valued sample at p, with its value as the
-//   task gives it (a failed trial counts with the value the task gives failures). The paper generates "with a
-//   black box optimizer that takes into account results history (thus trying to maximize future Test
-//   results)" and says CLOP scores samples by their average outcome; the samples it learns from are the
-//   trials, and the regression model needs the per-trial noise, which nu's summary would hide. pickOut's
-//   label is not fed back: it is a comparison with a moving nu', not a stationary function of p.
+//   task gives it (a failed trial counts with the value the task gives failures, e.g. 0 for a fall). The
+//   paper generates "with a black box optimizer that takes into account results history (thus trying to
+//   maximize future Test results)", CLOP, whose samples "are iteratively selected according to their
+//   average win rate": CLOP learns from trial outcomes (k samples per step), and its regression needs
+//   the per-trial noise, which nu's summary would hide. pickOut's label is not fed back: it compares with
+//   a moving nu', so it is not a stationary function of p for a model to fit.
 // - Test: label = pickOut(nu, nu') (pick_out.hpp); BEST makes nu' <- nu and best <- p.
 // - Verdict: fitness = nu.m (mean over successful trials, 0 with none); info = {"nu": {s, m, sigma},
 //   "best_nu": nu' after this step, "against_nu": the nu' pickOut compared with, "label": "BEST"|"EQUAL"|
@@ -32,7 +33,12 @@
 //   alpha = 3.0, beta = 1.0, gamma = 0.7, success_rate = 0.75   (the paper's; success_rate in (0, 1])
 //   max_evaluations = 1000     (the paper's ~1000 iterations in 48 h; 0: no limit, until interrupted)
 //   generator = "clop"         (the only generator by name; the constructor takes any Optimizer)
-//   [optimizer_settings.evolution.generator_settings]   the generator's own settings table (CLOP's keys)
+//   [optimizer_settings.evolution.generator_settings]   the generator's own settings table (CLOP's keys,
+//                              checked with these; CLOP's batch > 1 is served one candidate per step)
+//
+// save() (between tell() and ask()) holds nu', the best point, the counters and the generator's state; in
+// the middle of a generator batch, the generator's state from before that ask plus what the batch gave so
+// far, and restore() asks the generator again (deterministic by the Optimizer contract, checked).
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
