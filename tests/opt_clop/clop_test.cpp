@@ -243,3 +243,55 @@ TEST(Clop, AskTellCostAt1000SamplesIn12D) {
               1e3 * first, first_steps, 1e3 * second, big.newton_steps() - first_steps);
   EXPECT_FALSE(big.terms().empty());
 }
+
+// CLOP's refresh schedule: next_refresh grows by 1 + floor(0.1 next_refresh), so refreshes come at trials
+// 0..10, 12, 14, 16, 18, 20, 23, 26, 29, then 32. And no weighting term until the 1-D quadratic's three
+// coefficients have three points (with two wins and two losses).
+TEST(Clop, RefreshScheduleAndFirstFit) {
+  ClopSettings s = fast_settings(ClopSettings::Outcome::WinLoss);
+  Clop clop(unit_space(1), s, 1, 5);
+  const double outcomes[] = {1.0, 0.0, 1.0, 0.0};
+  for (int i = 0; i < 4; ++i) {
+    const std::vector<Candidate> c = clop.ask();
+    clop.tell({{c[0], {{outcomes[i], true}}}});
+    if (i < 3) {
+      EXPECT_TRUE(clop.regression().terms().empty()) << i;  // < 3 points, or < 2 losses
+    }
+  }
+  EXPECT_FALSE(clop.regression().terms().empty());
+  std::mt19937_64 rng(1);
+  for (int i = 4; i < 30; ++i) round(clop, log1d_outcome, rng);
+  const nlohmann::json state = clop.save();
+  EXPECT_EQ(state["refresh_counter"], 30);
+  EXPECT_EQ(state["next_refresh"], 32);
+}
+
+// estimator = "regression_max": best() is the model's maximum whenever that one is valid.
+TEST(Clop, RegressionMaxEstimatorIsUsedWhenValid) {
+  ClopSettings s = fast_settings(ClopSettings::Outcome::WinLoss);
+  s.estimator = ClopSettings::Estimator::RegressionMax;
+  Clop clop(unit_space(1), s, 1, 9);
+  std::mt19937_64 rng(9);
+  for (int i = 0; i < 400; ++i) round(clop, log1d_outcome, rng);
+  const auto top = clop.regression_max_unit();
+  ASSERT_TRUE(top.has_value());
+  EXPECT_EQ(clop.best_unit(), *top);
+  EXPECT_NE(clop.best_unit(), clop.sample_mean_unit());
+  EXPECT_NEAR((*top)[0], -0.525, 0.15);
+}
+
+// correlations = "none": the independent quadratic (2d + 1 coefficients) on a separable bowl with its
+// maximum at (0.3, -0.2).
+TEST(Clop, IndependentQuadraticFindsSeparableBowl) {
+  ClopSettings s = fast_settings(ClopSettings::Outcome::Real);
+  s.correlations = false;
+  Clop clop(unit_space(2), s, 1, 4);
+  EXPECT_EQ(clop.regression().basis().size(), 5u);
+  std::mt19937_64 rng(4);
+  for (int i = 0; i < 600; ++i) round(clop, bowl_2d, rng);
+  const std::vector<double> b = clop.best();
+  std::printf("[clop independent quadratic, 600 samples] estimate (%.3f, %.3f), optimum (0.3, -0.2)\n", b[0], b[1]);
+  EXPECT_NEAR(b[0], 0.3, 0.1);
+  EXPECT_NEAR(b[1], -0.2, 0.1);
+  EXPECT_GT(clop.best_fitness(), -0.05);  // the model's value there; the true maximum is 0
+}

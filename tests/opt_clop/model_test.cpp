@@ -152,3 +152,17 @@ TEST(ClopModel, LocalizationDownWeightsTheWorseSide) {
   EXPECT_LT(r.weight_at({-0.9}), 0.01);
   EXPECT_LT(r.total_weight(), 0.7 * 2000);
 }
+
+// With draws and DrawElo 100 (delta = 100 ln(10) / 400), mu is the constant rating where the draw model's
+// log likelihood is stationary: (W + D)(1 - P(W)) = (L + D)(1 - P(L)).
+TEST(ClopModel, ConstantRatingWithDrawsIsTheMap) {
+  RegressionSettings s;
+  s.draw_rating = 100.0 * std::log(10.0) / 400.0;
+  Regression r(QuadraticBasis(1, true), s);
+  r.add({{0.0}, 60, 25, 15, 20, 0.0, 0.0, 1.0});
+  const MeanDeviation md = r.mean_and_deviation();
+  const double pw = logistic(md.mean - s.draw_rating), pl = logistic(-md.mean - s.draw_rating);
+  EXPECT_NEAR((25.0 + 20.0) * (1.0 - pw), (15.0 + 20.0) * (1.0 - pl), 1e-9);
+  EXPECT_GT(md.mean, 0.0);  // more wins than losses
+  EXPECT_NEAR(md.deviation, 1.0 / std::sqrt(45.0 * pw * (1.0 - pw) + 35.0 * pl * (1.0 - pl)), 1e-12);
+}

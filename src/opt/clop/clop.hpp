@@ -58,6 +58,9 @@ class Clop : public Optimizer {
   bool done() const override;
   std::vector<double> best() const override;
   double best_fitness() const override;
+  // The state holds the samples (with their weights), the weighting terms, the refresh counters, the
+  // sampler's chain and the generator, and also the settings and trials: restore() takes those from the
+  // state, and throws OptError unless the search space is the same (names, bounds, initial values).
   nlohmann::json save() const override;
   void restore(const nlohmann::json& state) override;
 

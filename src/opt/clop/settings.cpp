@@ -71,9 +71,8 @@ ClopSettings ClopSettings::from_toml(const toml::table& table, const std::string
     const std::string k(key.str());
     const std::string at = where(origin, node, k);
     if (!kKeys.contains(k)) {
-      throw OptError(origin + ": unknown clop setting '" + k +
-                     "' (outcome, H, draw_elo, prior_strength, max_weight_iterations, refresh_rate, "
-                     "gibbs_steps_per_dim, batch, correlations, estimator, max_evaluations)");
+      throw OptError(at + " is unknown (outcome, H, draw_elo, prior_strength, max_weight_iterations, "
+                          "refresh_rate, gibbs_steps_per_dim, batch, correlations, estimator, max_evaluations)");
     }
     if (k == "outcome") s.outcome = parse_outcome(text(node, at), at);
     if (k == "H") s.height = number(node, at);
