@@ -1,0 +1,40 @@
+// The optimization tasks by name (opt_task.hpp). A new task adds one line to the table.
+#include "tasks/opt_task.hpp"
+
+#include <functional>
+#include <map>
+
+#include "tasks/leg_swing_task.hpp"
+
+namespace kicklab::tasks {
+
+namespace {
+
+using TaskMaker = std::function<std::unique_ptr<OptimizationTask>(const opt::TaskFile&)>;
+
+const std::map<std::string, TaskMaker>& registry() {
+  static const std::map<std::string, TaskMaker> tasks = {
+      {"leg-swing", make_leg_swing_task},
+  };
+  return tasks;
+}
+
+}  // namespace
+
+std::vector<std::string> optimization_task_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, maker] : registry()) names.push_back(name);
+  return names;
+}
+
+std::unique_ptr<OptimizationTask> make_optimization_task(const opt::TaskFile& file) {
+  const auto it = registry().find(file.task);
+  if (it == registry().end()) {
+    std::string known;
+    for (const std::string& n : optimization_task_names()) known += (known.empty() ? "" : ", ") + n;
+    throw opt::OptError(file.path.string() + ": unknown task '" + file.task + "' (known: " + known + ")");
+  }
+  return it->second(file);
+}
+
+}  // namespace kicklab::tasks

@@ -1,0 +1,1 @@
+kicklab_test(opt_task DEPS kicklab_tasks)
