@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <random>
 
@@ -202,6 +203,7 @@ TEST(Clop, AskTellCostAt1000SamplesIn12D) {
   for (int i = 0; i < 1000; ++i) round(clop, f, rng);
   double total = 0.0, worst = 0.0;
   constexpr int kTimed = 100;
+  const std::clock_t cpu0 = std::clock();  // CPU time too: the wall clock counts other jobs on a busy machine
   for (int i = 0; i < kTimed; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     round(clop, f, rng);
@@ -209,12 +211,13 @@ TEST(Clop, AskTellCostAt1000SamplesIn12D) {
     total += s;
     worst = std::max(worst, s);
   }
+  const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   clop::Regression copy = clop.regression();
   const auto t0 = std::chrono::steady_clock::now();
   copy.localize();
   const double refresh = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("[clop d=12 N=1000] ask+tell mean %.2f ms, worst %.2f ms over %d; one refresh %.1f ms (%zu terms)\n",
-              1e3 * total / kTimed, 1e3 * worst, kTimed, 1e3 * refresh, copy.terms().size());
+  std::printf("[clop d=12 N=1000] ask+tell mean %.2f ms (CPU %.2f ms), worst %.2f ms over %d; one refresh %.1f ms (%zu terms)\n",
+              1e3 * total / kTimed, 1e3 * cpu / kTimed, 1e3 * worst, kTimed, 1e3 * refresh, copy.terms().size());
   EXPECT_FALSE(clop.regression().terms().empty());
   EXPECT_GT(strength(clop.best()), strength(std::vector<double>(d, 0.0)));
 

@@ -9,11 +9,10 @@ double QuadraticForm::value(const std::vector<double>& x) const {
 
 double QuadraticForm::change(const std::vector<double>& x, std::size_t i, double v) const {
   const auto ii = static_cast<Eigen::Index>(i);
+  const Eigen::Map<const Eigen::VectorXd> xv(x.data(), static_cast<Eigen::Index>(x.size()));
   const double delta = v - x[i];
-  double cross = 0.0;  // sum over j != i of A_ij x_j
-  for (Eigen::Index j = 0; j < b.size(); ++j) {
-    if (j != ii) cross += a(ii, j) * x[static_cast<std::size_t>(j)];
-  }
+  // sum over j != i of A_ij x_j, read down column i (A is symmetric and stored column-major)
+  const double cross = a.col(ii).dot(xv) - a(ii, ii) * x[i];
   return b(ii) * delta + a(ii, ii) * (v * v - x[i] * x[i]) + 2.0 * delta * cross;
 }
 
