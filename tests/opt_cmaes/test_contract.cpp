@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 
 #include "opt/cmaes/cmaes.hpp"
 #include "test_functions.hpp"
@@ -163,6 +164,25 @@ TEST(CmaEsBudget, MaxEvaluationsCutsTheLastGeneration) {
   EXPECT_EQ(asked, 25);
   EXPECT_EQ(es.stop_reason(), "max_evaluations");
   EXPECT_TRUE(es.ask().empty());
+}
+
+}  // namespace
+}  // namespace kicklab::opt
+
+namespace kicklab::opt {
+namespace {
+
+// Without a budget the run ends by itself once converged: Hansen's TolFun/TolX with the defaults.
+TEST(CmaEsStop, SphereStopsOnToleranceOnceConverged) {
+  CmaEs es(testing::box(10, -5.0, 5.0, 3.0), CmaEsSettings{}, 1, 4);
+  const testing::RunResult r = testing::minimize(es, testing::sphere, 0.0, 100000);
+  EXPECT_TRUE(es.done());
+  EXPECT_TRUE(es.stop_reason() == "ftol" || es.stop_reason() == "xtol") << es.stop_reason();
+  EXPECT_LT(r.best_f, 1e-10);
+  EXPECT_LT(r.evaluations, 6000);
+  EXPECT_GT(r.evaluations, 1500);  // not before the sphere's ~1500 evaluations to 1e-8
+  std::cout << "sphere stopped by " << es.stop_reason() << " after " << r.evaluations << " evaluations, f "
+            << r.best_f << "\n";
 }
 
 }  // namespace
