@@ -125,8 +125,9 @@ std::string Agent::act(std::string_view perception) {
   }
 
   m.world.update(*p, m.motion.odometry());
+  const MotionStatus motion = m.motion.status();
   const BehaviorInput in{m.world.game(), m.world.body(),    m.world.self(),
-                         m.world.ball(), m.world.players(), m.motion.busy()};
+                         m.world.ball(), m.world.players(), motion};
   BehaviorOutput decided;
   m.behavior.execute(in, decided);
   if (decided.beam && beam_allowed(m.world.game().play_mode)) {

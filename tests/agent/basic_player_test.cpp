@@ -33,7 +33,8 @@ struct Fixture {
   }
   BehaviorOutput step(bool busy = false) {
     BehaviorOutput out;
-    player->execute(BehaviorInput{game, body, self, ball, players, busy}, out);
+    const MotionStatus motion{busy, false, !busy, "initial", 0.34};
+    player->execute(BehaviorInput{game, body, self, ball, players, motion}, out);
     return out;
   }
   robot::RobotModel model;

@@ -66,7 +66,8 @@ TEST(DribbleBehavior, ApproachesThenPushesTowardTheTarget) {
   self.position = Eigen::Vector2d(-1.0, 0.5);
   self.heading = 0.0;
   BehaviorOutput out;
-  const BehaviorInput in{game, body, self, ball, players, false};
+  const MotionStatus motion{false, false, true, "initial", 47.91 / 140.2};
+  const BehaviorInput in{game, body, self, ball, players, motion};
   EXPECT_TRUE(dribble.is_ready(in));
   EXPECT_FALSE(dribble.execute(in, out));
   EXPECT_EQ(dribble.phase(), Dribble::Phase::Approach);

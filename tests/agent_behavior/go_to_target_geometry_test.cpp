@@ -19,6 +19,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
+// The initial set's max side step / max forward step (47.91 mm / 140.2 mm), as MotionStatus reports it.
+constexpr double kRatio = 47.91 / 140.2;
 
 GoToTargetParams defaults() { return GoToTargetParams::from(load_agent_parameters(0)); }
 
@@ -116,32 +118,32 @@ TEST(GoToTargetGeometry, CommandWalksAtTheTargetWhileTurning) {
   const GoToTargetParams p = defaults();
   // 3 m away, 90 degrees to the left: a side step to the left, turning left; the turn is hard, so the
   // step is slowed by turn_slow_down in proportion.
-  WalkCommand c = command_toward(at(kPi / 2, 3.0), std::nullopt, p);
+  WalkCommand c = command_toward(at(kPi / 2, 3.0), std::nullopt, kRatio, p);
   EXPECT_NEAR(c.forward, 0.0, 1e-9);
   EXPECT_GT(c.turn, 0.0);
   EXPECT_NEAR(c.side, 1.0 - p.turn_slow_down * std::abs(c.turn) / p.max_turn, 1e-9);
   EXPECT_LT(c.side, 1.0);
   // Straight ahead and far: full speed, no turn.
-  c = command_toward(at(0.0, 3.0), std::nullopt, p);
+  c = command_toward(at(0.0, 3.0), std::nullopt, kRatio, p);
   EXPECT_NEAR(c.forward, 1.0, 1e-12);
   EXPECT_NEAR(c.turn, 0.0, 1e-12);
   // Behind (to the right side): walks backward-right, turns right (clockwise).
-  c = command_toward(at(-150.0 * kDeg, 3.0), std::nullopt, p);
+  c = command_toward(at(-150.0 * kDeg, 3.0), std::nullopt, kRatio, p);
   EXPECT_LT(c.forward, 0.0);
   EXPECT_LT(c.side, 0.0);
   EXPECT_LT(c.turn, 0.0);
   // Near, with a final heading to the right: turns right although the target is to the left.
-  c = command_toward(at(kPi / 2, 0.3 * p.near_distance), -1.0, p);
+  c = command_toward(at(kPi / 2, 0.3 * p.near_distance), -1.0, kRatio, p);
   EXPECT_GT(c.side, 0.0);
   EXPECT_LT(c.turn, 0.0);
   EXPECT_LT(c.side, 1.0);  // slowed down
   // Within the position tolerance: no translation, turning in place toward the final heading.
-  c = command_toward(at(0.3, 0.5 * p.position_tolerance), 0.5, p);
+  c = command_toward(at(0.3, 0.5 * p.position_tolerance), 0.5, kRatio, p);
   EXPECT_EQ(c.forward, 0.0);
   EXPECT_EQ(c.side, 0.0);
   EXPECT_GT(c.turn, 0.0);
   // Holding a position: no translation even though the estimate is 0.2 m away.
-  c = command_toward(at(0.0, 0.2), 0.5, p, /*hold_position=*/true);
+  c = command_toward(at(0.0, 0.2), 0.5, kRatio, p, /*hold_position=*/true);
   EXPECT_EQ(c.forward, 0.0);
   EXPECT_EQ(c.side, 0.0);
 }
@@ -161,27 +163,49 @@ TEST(GoToTargetGeometry, SetRulesWithAllSets) {
   EXPECT_DOUBLE_EQ(p.sprint_bearing, 15.0 * kDeg);
   EXPECT_DOUBLE_EQ(p.positioning_ball_distance, 0.8);
   // Straight ahead and far: sprint; 20 degrees off: initial; near: not sprint.
-  EXPECT_EQ(choose_walk_set(10.0 * kDeg, 3.0, std::nullopt, all, p), "sprint");
-  EXPECT_EQ(choose_walk_set(-14.0 * kDeg, 3.0, 5.0, all, p), "sprint");
-  EXPECT_EQ(choose_walk_set(20.0 * kDeg, 3.0, std::nullopt, all, p), "initial");
-  EXPECT_EQ(choose_walk_set(0.0, 0.5 * p.near_distance, std::nullopt, all, p), "initial");
+  EXPECT_EQ(choose_walk_set(10.0 * kDeg, 3.0, std::nullopt, "initial", all, p), "sprint");
+  EXPECT_EQ(choose_walk_set(-14.0 * kDeg, 3.0, 5.0, "initial", all, p), "sprint");
+  EXPECT_EQ(choose_walk_set(20.0 * kDeg, 3.0, std::nullopt, "initial", all, p), "initial");
+  EXPECT_EQ(choose_walk_set(0.0, 0.5 * p.near_distance, std::nullopt, "initial", all, p), "initial");
   // Within 0.8 m of the ball: positioning, whatever the bearing.
-  EXPECT_EQ(choose_walk_set(0.0, 3.0, 0.7, all, p), "positioning");
-  EXPECT_EQ(choose_walk_set(90.0 * kDeg, 3.0, 0.7, all, p), "positioning");
-  EXPECT_EQ(choose_walk_set(0.0, 3.0, 0.9, all, p), "sprint");
+  EXPECT_EQ(choose_walk_set(0.0, 3.0, 0.7, "initial", all, p), "positioning");
+  EXPECT_EQ(choose_walk_set(90.0 * kDeg, 3.0, 0.7, "initial", all, p), "positioning");
+  EXPECT_EQ(choose_walk_set(0.0, 3.0, 0.9, "initial", all, p), "sprint");
+}
+
+// Hysteresis: a sprint goes on to sprint_exit_bearing, positioning to positioning_exit_distance; from
+// another set the entry thresholds hold.
+TEST(GoToTargetGeometry, SetRulesHaveHysteresis) {
+  const GoToTargetParams p = defaults();
+  const std::vector<std::string> all{"initial", "positioning", "sprint"};
+  EXPECT_GT(p.sprint_exit_bearing, p.sprint_bearing);
+  EXPECT_GT(p.positioning_exit_distance, p.positioning_ball_distance);
+  const double between = 0.5 * (p.sprint_bearing + p.sprint_exit_bearing);
+  EXPECT_EQ(choose_walk_set(between, 3.0, std::nullopt, "sprint", all, p), "sprint");
+  EXPECT_EQ(choose_walk_set(-between, 3.0, std::nullopt, "sprint", all, p), "sprint");
+  EXPECT_EQ(choose_walk_set(between, 3.0, std::nullopt, "initial", all, p), "initial");
+  EXPECT_EQ(choose_walk_set(p.sprint_exit_bearing + 0.01, 3.0, std::nullopt, "sprint", all, p), "initial");
+  const double ball = 0.5 * (p.positioning_ball_distance + p.positioning_exit_distance);
+  EXPECT_EQ(choose_walk_set(0.0, 3.0, ball, "positioning", all, p), "positioning");
+  EXPECT_EQ(choose_walk_set(0.0, 3.0, ball, "sprint", all, p), "sprint");
+  EXPECT_EQ(choose_walk_set(0.0, 3.0, p.positioning_exit_distance + 0.01, "positioning", all, p), "sprint");
+  Parameters params = load_agent_parameters(0);
+  params.set("behavior.go_to_target.sprint_exit_bearing_deg", 10.0);  // below sprint_bearing_deg
+  EXPECT_THROW(GoToTargetParams::from(params), ParameterError);
 }
 
 TEST(GoToTargetGeometry, SetRulesNeverNameAMissingSet) {
   const GoToTargetParams p = defaults();
   const std::vector<std::string> only_initial{"initial"};
-  EXPECT_EQ(choose_walk_set(0.0, 3.0, std::nullopt, only_initial, p), "initial");
-  EXPECT_EQ(choose_walk_set(0.0, 3.0, 0.1, only_initial, p), "initial");
+  EXPECT_EQ(choose_walk_set(0.0, 3.0, std::nullopt, "initial", only_initial, p), "initial");
+  EXPECT_EQ(choose_walk_set(0.0, 3.0, 0.1, "initial", only_initial, p), "initial");
   const std::vector<std::string> with_sprint{"initial", "sprint"};
-  EXPECT_EQ(choose_walk_set(0.0, 3.0, 0.1, with_sprint, p), "sprint");  // no positioning: the next rule
+  EXPECT_EQ(choose_walk_set(0.0, 3.0, 0.1, "initial", with_sprint, p),
+            "sprint");  // no positioning: the next rule
   const std::vector<std::string> with_positioning{"initial", "positioning"};
-  EXPECT_EQ(choose_walk_set(0.0, 3.0, std::nullopt, with_positioning, p), "initial");
-  EXPECT_EQ(choose_walk_set(0.0, 3.0, 0.1, with_positioning, p), "positioning");
-  EXPECT_EQ(choose_walk_set(0.0, 3.0, std::nullopt, {}, p), "initial");
+  EXPECT_EQ(choose_walk_set(0.0, 3.0, std::nullopt, "initial", with_positioning, p), "initial");
+  EXPECT_EQ(choose_walk_set(0.0, 3.0, 0.1, "initial", with_positioning, p), "positioning");
+  EXPECT_EQ(choose_walk_set(0.0, 3.0, std::nullopt, "initial", {}, p), "initial");
 }
 
 TEST(GoToTargetGeometry, ParametersAreChecked) {
@@ -197,10 +221,7 @@ TEST(GoToTargetGeometry, ParametersAreChecked) {
 }
 
 // The behaviour from given poses: walks, stands and reports done when there, holds against jitter.
-// A stop request: the walk's standstill (all zeros) or Stand, as behavior.stop.walk_standstill says.
-bool is_stop(const MotionRequest& m) {
-  return m.kind == MotionRequest::Kind::Stand || (m.kind == MotionRequest::Kind::Walk && m.walk.stopped());
-}
+bool is_stop(const MotionRequest& m) { return m.kind == MotionRequest::Kind::Stand; }
 
 struct Scene {
   GameInfo game;
@@ -208,7 +229,8 @@ struct Scene {
   SelfPose self;
   BallEstimate ball;
   Players players;
-  BehaviorInput input() const { return BehaviorInput{game, body, self, ball, players, false}; }
+  MotionStatus motion{false, false, true, "initial", kRatio};
+  BehaviorInput input() const { return BehaviorInput{game, body, self, ball, players, motion}; }
 };
 
 TEST(GoToTargetBehavior, WalksThenStandsAtTheTarget) {
@@ -255,49 +277,33 @@ TEST(GoToTargetBehavior, WalksThenStandsAtTheTarget) {
   EXPECT_LT(out.motion.walk.forward, 1.0);  // slowed down near the target
 }
 
-TEST(GoToTargetBehavior, StopAsksStandThenReportsDone) {
-  const Parameters params = load_agent_parameters(0);
-  Stop stop(params);
+// Stop asks Stand and is done when the motion layer stands, not before.
+TEST(GoToTargetBehavior, StopAsksStandUntilStanding) {
+  Stop stop;
   Scene s;
-  s.game.dt = 0.02;
   BehaviorOutput out;
-  const double settle = StopParams::from(params).settle_time;
-  int cycles = 0;
-  while (!stop.execute(s.input(), out)) {
-    EXPECT_TRUE(is_stop(out.motion));
-    ++cycles;
-    ASSERT_LT(cycles, 1000);
-  }
+  s.motion.stepping = true;
+  s.motion.standing = false;
+  EXPECT_FALSE(stop.execute(s.input(), out));
   EXPECT_TRUE(is_stop(out.motion));
-  EXPECT_NEAR((cycles + 1) * s.game.dt, settle, s.game.dt + 1e-9);
-  // Braking from a walk: the command ramps down to zero over brake_time, then the stop, then done.
-  const StopParams sp = StopParams::from(params);
-  WalkCommand walking;
-  walking.forward = 1.0;
-  walking.turn = -0.4;
-  stop.brake_from(walking);
-  double last_forward = 2.0;
-  int braking = 0;
-  cycles = 0;
-  while (!stop.execute(s.input(), out)) {
-    ++cycles;
-    ASSERT_LT(cycles, 1000);
-    if (is_stop(out.motion)) continue;
-    ++braking;
-    EXPECT_EQ(out.motion.kind, MotionRequest::Kind::Walk);
-    EXPECT_LT(out.motion.walk.forward, last_forward);
-    EXPECT_NEAR(out.motion.walk.turn, -0.4 * out.motion.walk.forward, 1e-12);
-    last_forward = out.motion.walk.forward;
-  }
-  EXPECT_NEAR(braking * s.game.dt, sp.brake_time, s.game.dt + 1e-9);
-  EXPECT_NEAR((cycles + 1) * s.game.dt, sp.brake_time + sp.settle_time, s.game.dt + 1e-9);
-  // Either form on request.
-  StopParams skill = StopParams::from(params);
-  skill.walk_standstill = false;
-  EXPECT_EQ(stop_request(skill).kind, MotionRequest::Kind::Stand);
-  skill.walk_standstill = true;
-  EXPECT_EQ(stop_request(skill).kind, MotionRequest::Kind::Walk);
-  EXPECT_TRUE(stop_request(skill).walk.stopped());
+  s.motion.stepping = false;
+  s.motion.busy = true;  // the stand skill playing
+  EXPECT_FALSE(stop.execute(s.input(), out));
+  s.motion.busy = false;
+  s.motion.standing = true;
+  EXPECT_TRUE(stop.execute(s.input(), out));
+  EXPECT_TRUE(is_stop(out.motion));
+}
+
+// The side fraction comes from the walk set's own side/forward ratio: at 45 degrees a set whose side step
+// is a third of its forward step steps sideways at the full fraction and forward at a third.
+TEST(GoToTargetGeometry, DirectionUsesTheSetsStepRatio) {
+  const WalkCommand c = direction_command(kPi / 4, 1.0, 1.0 / 3.0);
+  EXPECT_NEAR(c.side, 1.0, 1e-12);
+  EXPECT_NEAR(c.forward, 1.0 / 3.0, 1e-12);
+  const WalkCommand even = direction_command(kPi / 4, 1.0, 1.0);
+  EXPECT_NEAR(even.side, 1.0, 1e-12);
+  EXPECT_NEAR(even.forward, 1.0, 1e-12);
 }
 
 }  // namespace

@@ -124,13 +124,13 @@ TEST(GoToTargetSim, StaysAtTheTargetOnceArrived) {
   std::printf("stays: arrived after %.1f s, drift over the last 3 s %.3f m\n", *r.done.first_done, drift);
 }
 
-// Stop from walking: GoToTarget toward a far target, interrupted by Stop (braking from the walk's last
-// command) after 6 s; the robot comes to rest without falling and the Stop reports done.
+// Stop from walking: GoToTarget toward a far target, interrupted by Stop after 6 s; the robot comes to rest
+// without falling and the Stop reports done (the motion layer standing).
 class WalkThenStop : public agent::Behavior {
  public:
   WalkThenStop(const agent::Parameters& params, const std::vector<std::string>& sets, double walk_time,
                std::shared_ptr<DoneRecord> record)
-      : go_(params, sets), stop_(params), walk_time_(walk_time), record_(std::move(record)) {
+      : go_(params, sets), walk_time_(walk_time), record_(std::move(record)) {
     go_.set_target(Eigen::Vector2d(10.0, 0.0));
   }
   std::string_view name() const override { return "WalkThenStop"; }
@@ -139,7 +139,6 @@ class WalkThenStop : public agent::Behavior {
     bool done = false;
     if (record_->time < walk_time_) {
       go_.execute(in, out);
-      stop_.brake_from(out.motion.walk);
     } else {
       done = stop_.execute(in, out);
       if (done && !record_->first_done) record_->first_done = record_->time;
@@ -297,7 +296,8 @@ TEST(RandomTargetCourse, SameSeedSameTargets) {
     agent::BallEstimate ball;
     agent::Players players;
     agent::BehaviorOutput out;
-    course.execute(agent::BehaviorInput{game, body, self, ball, players, false}, out);
+    const agent::MotionStatus motion{false, false, true, "initial", 0.34};
+    course.execute(agent::BehaviorInput{game, body, self, ball, players, motion}, out);
     EXPECT_EQ(progress->targets, 1);
     const Eigen::Vector2d t = course.go_to_target().target();
     const double leg = (t - self.position).norm();

@@ -42,7 +42,8 @@ bool BasicPlayer::execute(const BehaviorInput& in, BehaviorOutput& out) {
     beamed_in_mode_ = false;
   }
   const int unum = in.game.unum > 0 ? in.game.unum : configured_unum_;
-  if (beam_allowed(in.game.play_mode) && !beamed_in_mode_ && in.game.side != protocol::Side::None && unum > 0) {
+  if (beam_allowed(in.game.play_mode) && !beamed_in_mode_ && in.game.side != protocol::Side::None &&
+      unum > 0) {
     const KickoffSpot& s = formation_.spot(unum);
     out.beam = BehaviorOutput::Beam{s.x, s.y, s.rot_deg};
     beamed_in_mode_ = true;
@@ -50,7 +51,7 @@ bool BasicPlayer::execute(const BehaviorInput& in, BehaviorOutput& out) {
   }
 
   // A get-up runs to its end (the motion layer would not cut it short anyway).
-  if (!getting_up_.empty() && in.motion_busy) {
+  if (!getting_up_.empty() && in.motion.busy) {
     out.motion.kind = MotionRequest::Kind::Skill;
     out.motion.skill = getting_up_;
     return false;

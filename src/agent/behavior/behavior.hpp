@@ -17,7 +17,7 @@ struct BehaviorInput {
   const SelfPose& self;
   const BallEstimate& ball;
   const Players& players;
-  bool motion_busy = false;  // the motion layer is still playing a skill
+  const MotionStatus& motion;
 };
 
 struct BehaviorOutput {

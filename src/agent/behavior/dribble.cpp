@@ -83,7 +83,7 @@ Dribble::Dribble(const Parameters& params, std::vector<std::string> walk_sets, c
 bool Dribble::execute(const BehaviorInput& in, BehaviorOutput& out) {
   const Eigen::Vector2d ball = in.ball.position;
   if ((ball - target_).norm() < params_.done_distance) {
-    out.motion = stop_request(go_.stop_params());
+    out.motion = stop_request();
     out.motion.head_pitch = params_.head_pitch;
     return true;
   }
@@ -135,9 +135,10 @@ void Dribble::push(const BehaviorInput& in, BehaviorOutput& out, const Eigen::Ve
   out.motion = MotionRequest{};
   out.motion.kind = MotionRequest::Kind::Walk;
   out.motion.head_scan = true;
-  out.motion.walk = direction_command(bearing, params_.push_speed, gp.side_to_forward_ratio);
+  out.motion.walk = direction_command(bearing, params_.push_speed, in.motion.side_to_forward);
   out.motion.walk.turn = turn_command(error, false, gp);
-  out.motion.walk.set = choose_walk_set(bearing, aim.norm(), ball_ground.norm(), go_.walk_sets(), gp);
+  out.motion.walk.set =
+      choose_walk_set(bearing, aim.norm(), ball_ground.norm(), in.motion.walk_set, go_.walk_sets(), gp);
 }
 
 }  // namespace kicklab::agent

@@ -21,7 +21,6 @@ bool has_set(const std::vector<std::string>& sets, std::string_view name) {
 GoToTargetParams GoToTargetParams::from(const Parameters& params) {
   const std::string s = "behavior.go_to_target.";
   GoToTargetParams p;
-  p.side_to_forward_ratio = params.get_positive(s + "side_to_forward_ratio");
   p.turn_gain = params.get_positive(s + "turn_gain");
   p.min_turn = params.get_fraction(s + "min_turn");
   p.max_turn = params.get_positive(s + "max_turn");
@@ -35,7 +34,9 @@ GoToTargetParams GoToTargetParams::from(const Parameters& params) {
   p.resume_distance = params.get_positive(s + "resume_distance_m");
   p.resume_heading = params.get_positive(s + "resume_heading_deg") * kRadPerDeg;
   p.sprint_bearing = params.get_positive(s + "sprint_bearing_deg") * kRadPerDeg;
+  p.sprint_exit_bearing = params.get_positive(s + "sprint_exit_bearing_deg") * kRadPerDeg;
   p.positioning_ball_distance = params.get_positive(s + "positioning_ball_distance_m");
+  p.positioning_exit_distance = params.get_positive(s + "positioning_exit_distance_m");
   if (p.max_turn > 1.0 || p.max_turn < p.min_turn) {
     throw ParameterError(s + "max_turn must be in [min_turn, 1] (" + params.origin(s + "max_turn") + ")");
   }
@@ -47,6 +48,15 @@ GoToTargetParams GoToTargetParams::from(const Parameters& params) {
   if (p.resume_distance < p.position_tolerance) {
     throw ParameterError(s + "resume_distance_m must not be less than position_tolerance_m (" +
                          params.origin(s + "resume_distance_m") + ")");
+  }
+  if (p.sprint_exit_bearing < p.sprint_bearing) {
+    throw ParameterError(s + "sprint_exit_bearing_deg must not be less than sprint_bearing_deg (" +
+                         params.origin(s + "sprint_exit_bearing_deg") + ")");
+  }
+  if (p.positioning_exit_distance < p.positioning_ball_distance) {
+    throw ParameterError(s +
+                         "positioning_exit_distance_m must not be less than positioning_ball_distance_m (" +
+                         params.origin(s + "positioning_exit_distance_m") + ")");
   }
   if (p.resume_heading < p.heading_tolerance) {
     throw ParameterError(s + "resume_heading_deg must not be less than heading_tolerance_deg (" +
@@ -101,7 +111,7 @@ double turn_command(double heading_error, bool in_place, const GoToTargetParams&
 }
 
 WalkCommand command_toward(const Eigen::Vector2d& target_in_ground, std::optional<double> final_heading_error,
-                           const GoToTargetParams& p, bool hold_position) {
+                           double side_to_forward_ratio, const GoToTargetParams& p, bool hold_position) {
   const double distance = target_in_ground.norm();
   const double bearing = bearing_of(target_in_ground);
   const double speed = hold_position ? 0.0 : approach_speed(distance, p);
@@ -110,7 +120,7 @@ WalkCommand command_toward(const Eigen::Vector2d& target_in_ground, std::optiona
   // Walking hard sideways or backward while turning hard is where the walk is least stable: turn first.
   const double turning = std::abs(turn) / p.max_turn;
   WalkCommand c =
-      direction_command(bearing, speed * (1.0 - p.turn_slow_down * turning), p.side_to_forward_ratio);
+      direction_command(bearing, speed * (1.0 - p.turn_slow_down * turning), side_to_forward_ratio);
   c.turn = turn;
   return c;
 }
@@ -121,11 +131,15 @@ bool arrived(double distance, std::optional<double> final_heading_error, const G
 }
 
 std::string choose_walk_set(double bearing, double distance, std::optional<double> ball_distance,
-                            const std::vector<std::string>& sets, const GoToTargetParams& p) {
-  if (ball_distance && *ball_distance < p.positioning_ball_distance && has_set(sets, kPositioningSet)) {
+                            std::string_view current, const std::vector<std::string>& sets,
+                            const GoToTargetParams& p) {
+  const double ball_limit =
+      current == kPositioningSet ? p.positioning_exit_distance : p.positioning_ball_distance;
+  if (ball_distance && *ball_distance < ball_limit && has_set(sets, kPositioningSet)) {
     return std::string(kPositioningSet);
   }
-  if (distance > p.near_distance && std::abs(wrap_angle(bearing)) < p.sprint_bearing &&
+  const double bearing_limit = current == kSprintSet ? p.sprint_exit_bearing : p.sprint_bearing;
+  if (distance > p.near_distance && std::abs(wrap_angle(bearing)) < bearing_limit &&
       has_set(sets, kSprintSet)) {
     return std::string(kSprintSet);
   }
@@ -133,10 +147,10 @@ std::string choose_walk_set(double bearing, double distance, std::optional<doubl
 }
 
 GoToTarget::GoToTarget(const Parameters& params, std::vector<std::string> walk_sets)
-    : GoToTarget(GoToTargetParams::from(params), StopParams::from(params), std::move(walk_sets)) {}
+    : GoToTarget(GoToTargetParams::from(params), std::move(walk_sets)) {}
 
-GoToTarget::GoToTarget(GoToTargetParams params, StopParams stop, std::vector<std::string> walk_sets)
-    : params_(params), stop_(stop), sets_(std::move(walk_sets)) {}
+GoToTarget::GoToTarget(GoToTargetParams params, std::vector<std::string> walk_sets)
+    : params_(params), sets_(std::move(walk_sets)) {}
 
 void GoToTarget::set_target(const Eigen::Vector2d& position, std::optional<double> heading) {
   target_ = position;
@@ -163,57 +177,36 @@ bool GoToTarget::execute(const BehaviorInput& in, BehaviorOutput& out) {
   }
 
   if (holding_position_ && holding_heading_) {
-    out.motion = stop_request(stop_);
+    out.motion = stop_request();
     return true;
   }
   out.motion.kind = MotionRequest::Kind::Walk;
   out.motion.head_scan = true;
-  out.motion.walk = command_toward(ground, heading_error, params_, holding_position_);
+  out.motion.walk =
+      command_toward(ground, heading_error, in.motion.side_to_forward, params_, holding_position_);
   if (holding_position_ && !heading_error) out.motion.walk.turn = 0.0;
   std::optional<double> ball_distance;
   if (in.ball.known) ball_distance = (in.ball.position - in.self.position).norm();
-  out.motion.walk.set = choose_walk_set(bearing_of(ground), distance, ball_distance, sets_, params_);
+  out.motion.walk.set =
+      choose_walk_set(bearing_of(ground), distance, ball_distance, in.motion.walk_set, sets_, params_);
   // All zeros (in position with no heading error left) is the motion layer's stop: say so.
   if (out.motion.walk.stopped()) {
-    out.motion = stop_request(stop_);
+    out.motion = stop_request();
     return true;
   }
   return false;
 }
 
-StopParams StopParams::from(const Parameters& params) {
-  StopParams p;
-  p.brake_time = params.get("behavior.stop.brake_time_s");
-  if (!(p.brake_time >= 0.0)) {
-    throw ParameterError("behavior.stop.brake_time_s must not be negative (" +
-                         params.origin("behavior.stop.brake_time_s") + ")");
-  }
-  p.settle_time = params.get_positive("behavior.stop.settle_time_s");
-  p.walk_standstill = params.get("behavior.stop.walk_standstill") != 0.0;
-  return p;
-}
-
-MotionRequest stop_request(const StopParams& p) {
+MotionRequest stop_request() {
   MotionRequest m;
-  m.kind = p.walk_standstill ? MotionRequest::Kind::Walk : MotionRequest::Kind::Stand;
-  m.walk = WalkCommand{};  // all zeros: the walk's stop
+  m.kind = MotionRequest::Kind::Stand;
   m.head_scan = true;
   return m;
 }
 
 bool Stop::execute(const BehaviorInput& in, BehaviorOutput& out) {
-  const double brake = from_.stopped() ? 0.0 : params_.brake_time;
-  out.motion = stop_request(params_);
-  if (elapsed_ < brake) {
-    const double left = 1.0 - elapsed_ / brake;
-    out.motion.kind = MotionRequest::Kind::Walk;
-    out.motion.walk = from_;
-    out.motion.walk.forward *= left;
-    out.motion.walk.side *= left;
-    out.motion.walk.turn *= left;
-  }
-  elapsed_ += in.game.dt;
-  return elapsed_ >= brake + params_.settle_time;
+  out.motion = stop_request();
+  return in.motion.standing;
 }
 
 }  // namespace kicklab::agent

@@ -21,7 +21,6 @@ namespace kicklab::agent {
 
 // [behavior.go_to_target] of data/agent/defaults/behavior.toml (the file says what each one does).
 struct GoToTargetParams {
-  double side_to_forward_ratio = 0.0;      // the walk's max side step / max forward step
   double turn_gain = 0.0;                  // turn fraction per rad of heading error
   double min_turn = 0.0;                   // fraction: the smallest turn when turning in place
   double max_turn = 0.0;                   // fraction: the largest turn
@@ -35,7 +34,9 @@ struct GoToTargetParams {
   double resume_distance = 0.0;            // m: a held position is left only beyond this
   double resume_heading = 0.0;             // rad: a held final heading is corrected only beyond this
   double sprint_bearing = 0.0;             // rad: "sprint" when the target is within this of the heading
+  double sprint_exit_bearing = 0.0;        // rad: a sprint goes on until the bearing is beyond this
   double positioning_ball_distance = 0.0;  // m: "positioning" within this of the ball
+  double positioning_exit_distance = 0.0;  // m: positioning goes on until the ball is beyond this
 
   // Reads and checks them (ParameterError naming the key and its file for a missing or senseless value).
   static GoToTargetParams from(const Parameters& params);
@@ -52,7 +53,8 @@ double wrap_angle(double a);
 double bearing_of(const Eigen::Vector2d& ground);
 // Forward and side fractions that move the robot along `bearing` at `speed` in [0, 1]: the steps are
 // fractions of different maxima, so side = tan(bearing) * forward / ratio, and the larger fraction is
-// `speed` (the release's getWalk saturation). Turn 0, set "initial".
+// `speed` (the release's getWalk saturation). side_to_forward_ratio: the walk set's max side step / max
+// forward step (MotionStatus::side_to_forward). Turn 0, set "initial".
 WalkCommand direction_command(double bearing, double speed, double side_to_forward_ratio);
 // Speed fraction for a target `distance` away: 1 beyond slow_down_distance, then linear in the
 // distance down to min_speed; 0 within position_tolerance.
@@ -69,35 +71,30 @@ double turn_command(double heading_error, bool in_place, const GoToTargetParams&
 // lessened by turn_slow_down while turning hard (none when `hold_position` or within position_tolerance).
 // Set "initial" (choose_walk_set picks one).
 WalkCommand command_toward(const Eigen::Vector2d& target_in_ground, std::optional<double> final_heading_error,
-                           const GoToTargetParams& p, bool hold_position = false);
+                           double side_to_forward_ratio, const GoToTargetParams& p,
+                           bool hold_position = false);
 // Within the position tolerance and, when there is a final heading, the heading tolerance.
 bool arrived(double distance, std::optional<double> final_heading_error, const GoToTargetParams& p);
 // The paper's set rules, each only when `sets` has that set: "positioning" within
 // positioning_ball_distance of the ball (when known), else "sprint" when the target is not near
-// (beyond near_distance) and its bearing is within sprint_bearing, else "initial".
+// (beyond near_distance) and its bearing is within sprint_bearing, else "initial". With hysteresis from
+// `current` (the walk's set now): a positioning walk goes on until the ball is beyond
+// positioning_exit_distance, a sprint until the bearing is beyond sprint_exit_bearing, so a bearing or a
+// ball distance hovering at a threshold does not blend the sets back and forth every cycle.
 std::string choose_walk_set(double bearing, double distance, std::optional<double> ball_distance,
-                            const std::vector<std::string>& sets, const GoToTargetParams& p);
+                            std::string_view current, const std::vector<std::string>& sets,
+                            const GoToTargetParams& p);
 
-// [behavior.stop]: what a stop asks for and how long it takes before it reports done.
-struct StopParams {
-  double brake_time = 0.0;      // s over which a walk being stopped is ramped down to zero first
-  double settle_time = 0.0;     // s: the step in progress ends, then the walk's cool-down
-  bool walk_standstill = true;  // the walk's own standstill (a zero walk) instead of the stand skill
-  static StopParams from(const Parameters& params);
-};
-
-// The stop request: either Stand (the motion layer ends the step, cools down, then plays the "stand"
-// skill) or a walk of all zeros (the step ends and the walk stands in its own posture, as the release's
-// walk engine does: its STAND is foot targets under the hips at the walk height, not a keyframe skill).
-// Head scanning.
-MotionRequest stop_request(const StopParams& p);
+// The stop request: Stand. After walking the motion layer makes that the walk's own stop (steps slowing to
+// stop_step_fraction, then its standstill, the release's STAND), from a skill the stand skill. Head scanning.
+MotionRequest stop_request();
 
 class GoToTarget : public Behavior {
  public:
   static constexpr std::string_view kName = "GoToTarget";
   // `walk_sets`: the names of the walk's parameter sets (the behaviour never names another).
   GoToTarget(const Parameters& params, std::vector<std::string> walk_sets);
-  GoToTarget(GoToTargetParams params, StopParams stop, std::vector<std::string> walk_sets);
+  GoToTarget(GoToTargetParams params, std::vector<std::string> walk_sets);
 
   // A new target (team frame) and optional final heading (rad, team frame); clears "arrived".
   void set_target(const Eigen::Vector2d& position, std::optional<double> heading = std::nullopt);
@@ -110,12 +107,10 @@ class GoToTarget : public Behavior {
   bool execute(const BehaviorInput& in, BehaviorOutput& out) override;
 
   const GoToTargetParams& params() const { return params_; }
-  const StopParams& stop_params() const { return stop_; }
   const std::vector<std::string>& walk_sets() const { return sets_; }
 
  private:
   GoToTargetParams params_;
-  StopParams stop_;
   std::vector<std::string> sets_;
   Eigen::Vector2d target_ = Eigen::Vector2d::Zero();
   std::optional<double> heading_;
@@ -123,28 +118,15 @@ class GoToTarget : public Behavior {
   bool holding_heading_ = false;   // reached the final heading; corrected again only beyond resume_heading
 };
 
-// stop() from any gait: when told the walk it stops (brake_from), ramps that command down to zero over
-// brake_time (a sudden zero from full speed is the hardest stop for the walk), then asks stop_request;
-// reports done settle_time after that. BehaviorInput does not say whether the walk has stopped, hence times.
+// stop() from any gait: asks stop_request() and reports done once the motion layer stands (the walk's
+// standstill or the stand skill ended). The walk slows its own steps before it stops (motion layer), so
+// there is nothing to ramp here.
 class Stop : public Behavior {
  public:
   static constexpr std::string_view kName = "Stop";
-  explicit Stop(const Parameters& params) : params_(StopParams::from(params)) {}
-  explicit Stop(StopParams params) : params_(params) {}
   std::string_view name() const override { return kName; }
   bool is_ready(const BehaviorInput&) const override { return true; }
   bool execute(const BehaviorInput& in, BehaviorOutput& out) override;
-  // Starts over, braking from `walking` (a stopped command: no braking).
-  void brake_from(const WalkCommand& walking) {
-    from_ = walking;
-    elapsed_ = 0.0;
-  }
-  void restart() { brake_from(WalkCommand{}); }
-
- private:
-  StopParams params_;
-  WalkCommand from_;
-  double elapsed_ = 0.0;
 };
 
 }  // namespace kicklab::agent

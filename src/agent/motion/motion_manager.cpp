@@ -125,6 +125,17 @@ bool MotionManager::update_walk(const MotionRequest& request, const BodyState& b
   return false;
 }
 
+MotionStatus MotionManager::status() const {
+  MotionStatus s;
+  s.busy = busy();
+  s.stepping = walking_ && walker_.walking();
+  s.standing = (walking_ && !walker_.walking()) || (standing_ && player_.is_ready());
+  s.walk_set = std::string(walker_.set());
+  const walk::WalkParams& p = walker_.params();
+  s.side_to_forward = p.max_step_size_y / p.max_step_size_x;
+  return s;
+}
+
 void MotionManager::head(const MotionRequest& request, double dt) {
   head_time_ = std::fmod(head_time_ + dt, scan_period_);
   const double yaw = request.head_scan

@@ -51,6 +51,8 @@ class MotionManager {
   // The skill being played ("" when none), and whether it is still running.
   std::string_view playing() const;
   bool busy() const { return !player_.is_ready(); }
+  // This cycle's state for the behaviour's next decision.
+  MotionStatus status() const;
   // Walking: stepping or in the walk's standstill before the stand takes over.
   bool walking() const { return walking_; }
   const WalkController& walk() const { return walker_; }
