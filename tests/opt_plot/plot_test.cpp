@@ -208,3 +208,27 @@ TEST(OptPlot, NiceTicks) {
 
 }  // namespace
 }  // namespace kicklab::opt
+
+namespace kicklab::opt {
+namespace {
+
+// history.jsonl's "x" objects have sorted keys; the run's task.toml gives the task's own order.
+TEST(OptPlot, TaskFileOrdersTheParameters) {
+  RunFolder run("plot-order", history_text(6, true));
+  std::ofstream(run.path() / "task.toml") << "[[parameter]]\nname = \"c\"\nmin = 0.0\nmax = 1.0\ninitial = 0.5\n"
+                                             "[[parameter]]\nname = \"a\"\nmin = 0.0\nmax = 6.0\ninitial = 1.0\n"
+                                             "[[parameter]]\nname = \"b\"\nmin = 0.0\nmax = 6.0\ninitial = 1.0\n";
+  const auto written = plot_run(run.path(), std::nullopt, false, PlotOptions{});
+  ASSERT_EQ(written.size(), 2u);
+  EXPECT_EQ(written[1].filename(), "c__a.png");
+  History h = read_history(run.path() / "history.jsonl");
+  reorder(h, {"c", "a", "b"});
+  EXPECT_EQ(h.names, (std::vector<std::string>{"c", "a", "b"}));
+  EXPECT_DOUBLE_EQ(h.rows[5].x[0], 0.5);  // c of row 5
+  EXPECT_DOUBLE_EQ(h.rows[5].x[1], 5.0);  // a of row 5
+  reorder(h, {"c", "a"});                 // not the same set of names: unchanged
+  EXPECT_EQ(h.names.size(), 3u);
+}
+
+}  // namespace
+}  // namespace kicklab::opt

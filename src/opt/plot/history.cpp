@@ -1,5 +1,6 @@
 #include "opt/plot/history.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -43,6 +44,22 @@ std::size_t History::index_of(const std::string& name) const {
   std::string known;
   for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
   throw OptError("no parameter '" + name + "' in the history (parameters: " + known + ")");
+}
+
+void reorder(History& h, const std::vector<std::string>& order) {
+  std::vector<std::size_t> from;
+  for (const std::string& name : order) {
+    const auto it = std::find(h.names.begin(), h.names.end(), name);
+    if (it == h.names.end()) return;
+    from.push_back(static_cast<std::size_t>(it - h.names.begin()));
+  }
+  if (from.size() != h.names.size()) return;
+  for (HistoryRow& r : h.rows) {
+    std::vector<double> x;
+    for (std::size_t i : from) x.push_back(r.x[i]);
+    r.x = std::move(x);
+  }
+  h.names = order;
 }
 
 History read_history(const std::filesystem::path& file) {

@@ -30,4 +30,8 @@ struct History {
 // Throws OptError "<file>:<line>: <what>" for a malformed line, "<file>: ..." for a missing or empty file.
 History read_history(const std::filesystem::path& file);
 
+// Puts the parameters in the order of `order` (the task's; history.jsonl's "x" objects are written with
+// sorted keys). Does nothing unless `order` holds exactly the history's names.
+void reorder(History& h, const std::vector<std::string>& order);
+
 }  // namespace kicklab::opt

@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <toml++/toml.h>
 
 #include "opt/space.hpp"
 
@@ -308,7 +309,16 @@ std::string scatter_file_name(const std::string& x, const std::string& y, const 
 
 std::vector<fs::path> plot_run(const fs::path& run, const std::optional<std::pair<std::string, std::string>>& pair,
                                bool all_pairs, const PlotOptions& options) {
-  const History h = read_history(run / "history.jsonl");
+  History h = read_history(run / "history.jsonl");
+  // The run's copy of the task gives the parameters' own order (the history's is alphabetical). Plots do
+  // not need the task, so a run folder without a readable one keeps the history's order.
+  const fs::path task = run / "task.toml";
+  if (fs::exists(task)) {
+    try {
+      reorder(h, SearchSpace::from_toml(toml::parse_file(task.string()), task.string()).names());
+    } catch (const std::exception&) {
+    }
+  }
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   if (pair) {
     const std::size_t x = h.index_of(pair->first);

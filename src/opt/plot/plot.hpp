@@ -47,8 +47,9 @@ void plot_scatter(const History& h, std::size_t x, std::size_t y, const std::fil
 // The file name of a scatter plot: both names with characters other than [A-Za-z0-9_.-] as '_'.
 std::string scatter_file_name(const std::string& x, const std::string& y, const PlotOptions& options);
 
-// Reads RUN/history.jsonl and writes RUN/plots/fitness.png plus the scatter plots: the pair given,
-// every pair (all_pairs), or by default the first two parameters (none for a one-parameter run).
+// Reads RUN/history.jsonl (parameters in the order of RUN/task.toml's [[parameter]] list when there is
+// one) and writes RUN/plots/fitness.png plus the scatter plots: the pair given, every pair (all_pairs),
+// or by default the first two parameters (none for a one-parameter run).
 // Returns the PNG paths written.
 std::vector<std::filesystem::path> plot_run(const std::filesystem::path& run,
                                             const std::optional<std::pair<std::string, std::string>>& pair,
