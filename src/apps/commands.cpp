@@ -11,6 +11,7 @@ void register_view_command(CLI::App& app);    // cmd_view.cpp
 void register_snapshot_command(CLI::App& app);  // cmd_snapshot.cpp
 void register_agent_command(CLI::App& app);     // cmd_agent.cpp
 void register_plot_command(CLI::App& app);      // cmd_plot.cpp
+void register_optimize_command(CLI::App& app);  // cmd_optimize.cpp
 
 void register_commands(CLI::App& app) {
   register_server_command(app);
@@ -22,6 +23,7 @@ void register_commands(CLI::App& app) {
   register_snapshot_command(app);
   register_agent_command(app);
   register_plot_command(app);
+  register_optimize_command(app);
 }
 
 }  // namespace kicklab::apps
