@@ -45,7 +45,7 @@ struct BenchOptArgs {
   bool quick = false;
   fs::path task_file = fs::path(KICKLAB_DATA_DIR) / "opt" / "tasks" / "leg_swing.toml";
   long evaluations = 1000;  // per optimizer for the overhead (the kick paper's ~1000 iterations)
-  int trials = 8;           // example-task trials for the speedup (even: both workers get the same share)
+  int trials = 24;          // example-task trials for the speedup (even: both workers get the same share)
   std::uint64_t seed = 1;
 };
 

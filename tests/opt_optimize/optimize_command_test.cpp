@@ -295,3 +295,24 @@ TEST(OptimizeCommand, BadFlagsAndFilesExitWithTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+// `kicklab bench opt --quick --json` prints the figures as numbers (a benchmark: values not judged).
+TEST(BenchOpt, QuickJsonHasTheReportedFigures) {
+  const auto r = kicklab::testing::run_command(kicklab() + " bench opt --quick --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"overhead_us_per_eval", "speedup_2_workers", "run_loop_us_per_eval", "wall_s_1_worker",
+                          "wall_s_2_workers"}) {
+    ASSERT_TRUE(j.contains(key) && j[key].is_number()) << key << ": " << r.out;
+    EXPECT_GT(j[key].get<double>(), 0.0) << key;
+  }
+  for (const char* name : {"cmaes", "clop", "evolution"}) {
+    EXPECT_GT(j["overhead_us_per_eval_by_optimizer"][name].get<double>(), 0.0) << name;
+  }
+  // Negligible next to a trial of the example task (the requirement): under 10% of one.
+  EXPECT_LT(j["overhead_us_per_eval"].get<double>() * 1e-6, 0.1 * j["trial_s_1_worker"].get<double>());
+}
+
+}  // namespace
