@@ -22,6 +22,7 @@
 #include "robot/model.hpp"
 #include "server/inprocess_agent.hpp"
 #include "server/simulation.hpp"
+#include "tasks/skill_override_agent.hpp"
 #include "tasks/trial_agent.hpp"
 
 namespace kicklab::tasks {
@@ -84,57 +85,6 @@ bool upright(const Posture& p, const TrialSettings& s, double standing_head_z) {
   return p.up_z > std::cos(s.upright_max_tilt) && p.head_z > s.head_fraction * standing_head_z;
 }
 
-// The agent under test, with one intervention: while a fall skill is set, its joint commands are replaced by
-// the fall skill's (played with the agent's own skill semantics and joint controller), so the robot falls
-// by its own joints. The agent still acts every cycle, so its world model and behaviour run as in a game
-// and it finds itself lying when the fall ends.
-class FallingAgent : public server::InProcessAgent {
- public:
-  FallingAgent(agent::AgentConfig config, const robot::RobotModel& model, const agent::Parameters& params)
-      : agent_(std::move(config)), model_(model), controller_(model, params) {
-    request_.resize(model.joints.size());
-    angles_.assign(model.joints.size(), 0.0);
-  }
-
-  std::string connect() override { return agent_.connect(); }
-
-  std::string act(std::string_view perception) override {
-    std::string reply = agent_.act(perception);
-    if (fall_ == nullptr) return reply;
-    const protocol::Perception& p = parser_.parse(perception);
-    for (const auto& j : p.joints) angles_[model_.joint_by_perceptor(j.name)] = j.angle_deg * M_PI / 180.0;
-    if (!fall_started_) {
-      controller_.reset();
-      player_.start(*fall_, angles_, request_);
-      std::fill(request_.active.begin(), request_.active.end(), true);
-      fall_started_ = true;
-    } else {
-      player_.execute(kCycle, request_);
-    }
-    const std::vector<double>& v = controller_.control(request_, angles_, kCycle);
-    std::string out;
-    for (std::size_t i = 0; i < v.size(); ++i) out += fmt::format("({} {:.4f})", model_.joints[i].effector, v[i]);
-    return out + "(syn)";
-  }
-
-  void fall(const agent::Skill& skill) {
-    fall_ = &skill;
-    fall_started_ = false;
-  }
-  void release() { fall_ = nullptr; }
-  bool fall_done() const { return fall_started_ && player_.is_ready(); }
-
- private:
-  agent::Agent agent_;
-  const robot::RobotModel& model_;
-  agent::JointController controller_;
-  agent::SkillPlayer player_;
-  agent::JointRequest request_;
-  std::vector<double> angles_;
-  protocol::PerceptionParser parser_;
-  const agent::Skill* fall_ = nullptr;
-  bool fall_started_ = false;
-};
 
 struct TrialOutcome {
   bool success = false;
@@ -172,8 +122,8 @@ TrialOutcome run_trial(const GetupTrialsConfig& config, const robot::RobotModel&
   server::Simulation sim(options);
   const agent::AgentConfig agent_config =
       trial_agent_config("getup", config.robot_type, config.data_dir, trial_seed);
-  auto owned = std::make_unique<FallingAgent>(agent_config, model, base_params);
-  FallingAgent& player = *owned;
+  auto owned = std::make_unique<SkillOverrideAgent>(agent_config, model, base_params);
+  SkillOverrideAgent& player = *owned;
   const server::AgentId id = sim.connect_inprocess(std::move(owned), "getup-trial");
 
   // Scene, init and beam, then play on and a seeded start spot and heading.
@@ -195,12 +145,12 @@ TrialOutcome run_trial(const GetupTrialsConfig& config, const robot::RobotModel&
   if (!upright(posture(sim.world(), robot, head), s, standing_head_z)) return {};  // never stood: a failure
 
   // The fall: lying by the simulator's ground truth, on the asked side, once the fall skill is over.
-  player.fall(fall_skill);
+  player.play(fall_skill);
   double lying_since = -1.0;
   const bool fell = run_until(sim, s.fall_timeout, [&] {
     const Posture p = posture(sim.world(), robot, head);
     if (lying(p, s) && lying_since < 0.0) lying_since = sim.server_time();
-    return lying_since >= 0.0 && player.fall_done();
+    return lying_since >= 0.0 && player.done();
   });
   player.release();
   if (!fell) return {};

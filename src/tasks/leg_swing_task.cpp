@@ -19,6 +19,7 @@
 #include "protocol/perception.hpp"
 #include "server/inprocess_agent.hpp"
 #include "server/simulation.hpp"
+#include "tasks/skill_override_agent.hpp"
 #include "tasks/trial_agent.hpp"
 
 namespace kicklab::tasks {
@@ -47,55 +48,6 @@ double required_nonnegative(const toml::table& t, const std::string& key, const 
   return v;
 }
 
-// The agent under test with one intervention: while the swing skill plays, its joint commands are the
-// skill's, played with the agent's own skill player and joint controller (as the get-up trials' falls).
-// The agent still acts every cycle, so its world model runs as in a game.
-class SwingingAgent : public server::InProcessAgent {
- public:
-  SwingingAgent(agent::AgentConfig config, const robot::RobotModel& model, const agent::Parameters& params)
-      : agent_(std::move(config)), model_(model), controller_(model, params) {
-    request_.resize(model.joints.size());
-    angles_.assign(model.joints.size(), 0.0);
-  }
-
-  std::string connect() override { return agent_.connect(); }
-
-  std::string act(std::string_view perception) override {
-    std::string reply = agent_.act(perception);
-    if (skill_ == nullptr) return reply;
-    const protocol::Perception& p = parser_.parse(perception);
-    for (const auto& j : p.joints) angles_[model_.joint_by_perceptor(j.name)] = j.angle_deg * kDegree;
-    if (!started_) {
-      controller_.reset();
-      player_.start(*skill_, angles_, request_);
-      std::fill(request_.active.begin(), request_.active.end(), true);
-      started_ = true;
-    } else {
-      player_.execute(kCycle, request_);
-    }
-    const std::vector<double>& v = controller_.control(request_, angles_, kCycle);
-    std::string out;
-    for (std::size_t i = 0; i < v.size(); ++i) out += fmt::format("({} {:.4f})", model_.joints[i].effector, v[i]);
-    return out + "(syn)";
-  }
-
-  void play(const agent::Skill& skill) {
-    skill_ = &skill;
-    started_ = false;
-  }
-  bool done() const { return started_ && player_.is_ready(); }
-
- private:
-  agent::Agent agent_;
-  const robot::RobotModel& model_;
-  agent::JointController controller_;
-  agent::SkillPlayer player_;
-  agent::JointRequest request_;
-  std::vector<double> angles_;
-  protocol::PerceptionParser parser_;
-  const agent::Skill* skill_ = nullptr;
-  bool started_ = false;
-};
 
 // Cos of the torso's tilt from vertical (1 upright, 0 lying).
 double torso_up_z(const sim::World& world, sim::RobotId robot) {
@@ -200,9 +152,9 @@ LegSwingResult LegSwingTask::run(const std::vector<double>& x, std::uint64_t see
   options.seed = seed;
   options.data_dir = data_dir_;
   server::Simulation sim(options);
-  auto owned = std::make_unique<SwingingAgent>(
+  auto owned = std::make_unique<SkillOverrideAgent>(
       trial_agent_config("legswing", s.robot_type, data_dir_, seed), model_, agent_params_);
-  SwingingAgent& player = *owned;
+  SkillOverrideAgent& player = *owned;
   const server::AgentId id = sim.connect_inprocess(std::move(owned), "leg-swing-trial");
 
   LegSwingResult result;
