@@ -3,6 +3,8 @@
 add_subdirectory(core)
 add_subdirectory(world)
 add_subdirectory(motion/walk)
+add_subdirectory(motion/param_kick)
+add_subdirectory(motion/ik_kick)
 add_subdirectory(motion)
 add_subdirectory(behavior)
 # The runtime: Agent (perception string in, action string out) and its TCP client (standalone asio, as the

@@ -55,6 +55,12 @@ std::vector<ModuleInfo> pipeline() {
   return modules;
 }
 
+Parameters load_parameters(const AgentConfig& c) {
+  Parameters params = load_agent_parameters(c.robot_type, c.param_files, c.data_dir);
+  if (!c.param_overlay.empty()) params.overlay_text(c.param_overlay, "candidate");
+  return params;
+}
+
 SkillLibrary load_skills(const robot::RobotModel& model, const Parameters& params,
                          const std::filesystem::path& data_dir) {
   SkillLibrary skills(model, params);
@@ -66,7 +72,7 @@ SkillLibrary load_skills(const robot::RobotModel& model, const Parameters& param
 
 struct Agent::Impl {
   Impl(const AgentConfig& c)
-      : params(load_agent_parameters(c.robot_type, c.param_files, c.data_dir)),
+      : params(load_parameters(c)),
         model(robot::load_nao(c.robot_type, c.data_dir)),
         field(load_default_field_model(c.data_dir)),
         skills(load_skills(model, params, c.data_dir)),

@@ -30,6 +30,9 @@ struct AgentConfig {
   int unum = 0;          // 0: the server picks
   int robot_type = 0;    // 0..4 (nao_hetero.rsg)
   std::vector<std::filesystem::path> param_files;  // overlays after the defaults (core/parameters.hpp)
+  // TOML text overlaid after param_files (an optimizer's candidate: only declared keys), named "candidate"
+  // in errors; empty: none.
+  std::string param_overlay;
   // Walk parameter layers applied last to every walk set (motion/walk/walk_sets.hpp), e.g. an optimizer's.
   std::vector<std::filesystem::path> walk_files;
   std::filesystem::path data_dir;                  // KICKLAB_DATA_DIR when empty

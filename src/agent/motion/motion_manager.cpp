@@ -57,6 +57,7 @@ void MotionManager::update(const MotionRequest& request, const BodyState& body, 
   angles_.assign(model_.joints.size(), 0.0);
   std::copy_n(body.joint_angles.begin(), std::min(body.joint_angles.size(), angles_.size()), angles_.begin());
   const double dt = game.dt;
+  player_.set_ball(request.ball);
   odometry_ = Odometry{};  // standing and skills move the torso on the spot
   if (update_walk(request, body, dt)) {
     if (!skill_sets_head_) head(request, dt);

@@ -1,7 +1,10 @@
 #pragma once
 // What the behaviour asks of the motion layer this cycle.
+#include <optional>
 #include <string>
 #include <string_view>
+
+#include <Eigen/Core>
 
 namespace kicklab::agent {
 
@@ -17,9 +20,15 @@ struct WalkCommand {
 
 struct MotionRequest {
   static constexpr std::string_view kName = "MotionRequest";
-  enum class Kind { Stand, Skill, Walk } kind = Kind::Stand;
+  enum class Kind { Stand, Skill, Walk, Kick } kind = Kind::Stand;
   std::string skill;  // Kind::Skill: a SkillLibrary name ("getup_front", "dive_left", ...)
   WalkCommand walk;   // Kind::Walk
+  // Kind::Kick: Jouandeau & Hugel's parametrised three-position kick (motion/param_kick), by name.
+  std::string kick;
+  // The ball's centre relative to the robot on the ground, as the world model estimates it this cycle (m;
+  // the robot frame's axes levelled: x right, y forward); nullopt when unknown. IK kick skills
+  // (motion/ik_kick, skill.hpp STARTCURVE) place the kicking foot's trajectory relative to it.
+  std::optional<Eigen::Vector2d> ball;
   // Head: scan left and right (for localization), or hold the given angles (rad; he1 yaw, he2 pitch).
   bool head_scan = true;
   double head_yaw = 0.0;

@@ -2,6 +2,9 @@
 // Plays one Skill into a JointRequest (semantics in skill.hpp). Uniform behaviour contract: start(),
 // execute() each cycle, is_ready() (nothing playing, or the current skill is done).
 #include <cstddef>
+#include <optional>
+
+#include <Eigen/Core>
 
 #include "agent/motion/joint_request.hpp"
 #include "agent/motion/skill.hpp"
@@ -20,6 +23,9 @@ class SkillPlayer {
   const Skill* current() const { return skill_; }
   std::size_t keyframe() const { return keyframe_; }
   double elapsed() const { return elapsed_; }
+  // The ball relative to the robot on the ground this cycle (MotionRequest::ball): the reference of IK
+  // kick curves. Set before every start() and execute().
+  void set_ball(const std::optional<Eigen::Vector2d>& ball) { ball_ = ball; }
 
  private:
   void enter(std::size_t k, JointRequest& request);
@@ -28,6 +34,7 @@ class SkillPlayer {
   double keyframe_end_ = 0.0;
   double elapsed_ = 0.0;
   bool done_ = false;
+  std::optional<Eigen::Vector2d> ball_;
 };
 
 }  // namespace kicklab::agent

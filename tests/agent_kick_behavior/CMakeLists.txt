@@ -1,0 +1,1 @@
+kicklab_test(agent_kick_behavior DEPS kicklab_tasks kicklab_agent kicklab_server)

@@ -1,0 +1,1 @@
+kicklab_test(agent_param_kick DEPS kicklab_tasks kicklab_agent kicklab_server)

@@ -1,0 +1,1 @@
+kicklab_test(experiments DEPS kicklab_experiments kicklab_tasks nlohmann_json::nlohmann_json)

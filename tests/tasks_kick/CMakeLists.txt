@@ -1,0 +1,1 @@
+kicklab_test(tasks_kick DEPS kicklab_tasks kicklab_agent kicklab_server)
