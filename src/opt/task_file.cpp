@@ -1,5 +1,6 @@
 #include "opt/task_file.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -11,7 +12,7 @@ namespace {
 
 const std::set<std::string>& known_keys() {
   static const std::set<std::string> keys = {"task", "trials", "optimizer", "settings", "optimizer_settings",
-                                             "parameter"};
+                                             "parameter", "subsets", "subset"};
   return keys;
 }
 
@@ -36,6 +37,33 @@ toml::table optional_table(toml::table& t, const std::string& key, const std::st
   return std::move(*n->as_table());
 }
 
+void read_subsets(toml::table& root, const std::string& origin, TaskFile& file) {
+  const toml::table subsets = optional_table(root, "subsets", origin);
+  for (const auto& [name, value] : subsets) {
+    const std::string where = origin + ":" + std::to_string(value.source().begin.line) + ": subsets." +
+                              std::string(name.str());
+    const toml::array* names = value.as_array();
+    if (names == nullptr || names->empty()) throw OptError(where + " must be a non-empty list of parameter names");
+    std::vector<std::string>& list = file.subsets[std::string(name.str())];
+    for (const toml::node& n : *names) {
+      const auto s = n.value<std::string>();
+      if (!n.is_string() || !s) throw OptError(where + " must be a list of parameter names");
+      const std::vector<std::string> known = file.space.names();
+      if (std::find(known.begin(), known.end(), *s) == known.end()) throw OptError(where + ": '" + *s + "' is not a [[parameter]]");
+      if (std::find(list.begin(), list.end(), *s) != list.end()) throw OptError(where + ": '" + *s + "' twice");
+      list.push_back(*s);
+    }
+  }
+  if (const toml::node* n = root.get("subset")) {
+    const auto s = n->value<std::string>();
+    if (!n->is_string() || !s || !file.subsets.contains(*s)) {
+      throw OptError(origin + ":" + std::to_string(n->source().begin.line) +
+                     ": 'subset' must name one of the [subsets]");
+    }
+    file.subset = *s;
+  }
+}
+
 }  // namespace
 
 TaskFile parse_task_file(const std::string& text, const std::string& origin) {
@@ -48,7 +76,7 @@ TaskFile parse_task_file(const std::string& text, const std::string& origin) {
   for (const auto& [key, value] : root) {
     if (!known_keys().contains(std::string(key.str()))) {
       throw OptError(origin + ":" + std::to_string(value.source().begin.line) + ": unknown key '" +
-                     std::string(key.str()) + "' (task, trials, optimizer, settings, optimizer_settings, parameter)");
+                     std::string(key.str()) + "' (task, trials, optimizer, settings, optimizer_settings, subsets, subset, parameter)");
     }
   }
   TaskFile file;
@@ -72,6 +100,7 @@ TaskFile parse_task_file(const std::string& text, const std::string& origin) {
     }
   }
   file.space = SearchSpace::from_toml(root, origin);
+  read_subsets(root, origin, file);
   return file;
 }
 

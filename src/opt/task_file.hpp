@@ -10,6 +10,9 @@
 //   sigma0 = 0.3
 //   [optimizer_settings.clop]
 //   [optimizer_settings.evolution]
+//   [subsets]                 # optional: named subsets of the parameters that one run searches (Jouandeau
+//   C1 = ["angT0", "angT1"]   # & Hugel's classes, UT's 14 of about 40), the others held at `initial`;
+//   subset = "C1"             # optional: the subset searched by default (none: every parameter)
 //   [[parameter]]             # the search space, in order
 //   name = "shoulder_pitch_deg"
 //   min = -120.0
@@ -18,7 +21,9 @@
 //
 // Every key is checked: an unknown or missing one is an OptError naming the file and the key.
 #include <filesystem>
+#include <map>
 #include <string>
+#include <vector>
 #include <toml++/toml.h>
 
 #include "opt/space.hpp"
@@ -33,6 +38,9 @@ struct TaskFile {
   SearchSpace space;
   toml::table settings;            // [settings]
   toml::table optimizer_settings;  // [optimizer_settings]: one sub-table per optimizer name
+  // [subsets]: name -> parameter names (each in `space`, none twice; checked); `subset` the default ("").
+  std::map<std::string, std::vector<std::string>> subsets;
+  std::string subset;
 };
 
 // Throws OptError naming the file (and line when the TOML does not parse) and the bad key.

@@ -54,6 +54,34 @@ TEST(TaskFile, SettingsTablesKeepTheirLines) {
   EXPECT_EQ(f.optimizer_settings["evolution"]["alpha"].node()->source().begin.line, 9u);
 }
 
+// [subsets] name lists of parameters (a run searches one, the others held at their initial values).
+TEST(TaskFile, SubsetsNameParametersOfTheSpace) {
+  const std::string head = "task = \"t\"\ntrials = 1\noptimizer = \"clop\"\n";
+  const std::string params =
+      "[[parameter]]\nname = \"a\"\nmin = 0\nmax = 1\ninitial = 0\n"
+      "[[parameter]]\nname = \"b\"\nmin = 0\nmax = 1\ninitial = 0\n";
+  const TaskFile f = parse_task_file(head + "subset = \"B\"\n[subsets]\nA = [\"a\", \"b\"]\nB = [\"b\"]\n" + params, "t");
+  ASSERT_EQ(f.subsets.size(), 2u);
+  EXPECT_EQ(f.subsets.at("A"), (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(f.subsets.at("B"), (std::vector<std::string>{"b"}));
+  EXPECT_EQ(f.subset, "B");
+  EXPECT_TRUE(parse_task_file(head + params, "t").subsets.empty());
+  const auto message = [&](const std::string& text) {
+    try {
+      parse_task_file(text, "k.toml");
+    } catch (const OptError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(head + "[subsets]\nA = [\"c\"]\n" + params), "k.toml:5: subsets.A: 'c' is not a [[parameter]]");
+  EXPECT_EQ(message(head + "[subsets]\nA = [\"a\", \"a\"]\n" + params), "k.toml:5: subsets.A: 'a' twice");
+  EXPECT_EQ(message(head + "[subsets]\nA = []\n" + params),
+            "k.toml:5: subsets.A must be a non-empty list of parameter names");
+  EXPECT_EQ(message(head + "subset = \"Z\"\n[subsets]\nA = [\"a\"]\n" + params),
+            "k.toml:4: 'subset' must name one of the [subsets]");
+}
+
 TEST(TaskFile, SettingsTablesAreOptional) {
   const TaskFile f = parse_task_file(
       "task = \"t\"\ntrials = 1\noptimizer = \"clop\"\n[[parameter]]\nname = \"a\"\nmin = 0\nmax = 1\ninitial = 0\n", "t");
