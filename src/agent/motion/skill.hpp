@@ -15,6 +15,14 @@
 //                                                        #   yaw about z: R = Rz(yaw) Ry(roll) Rx(pitch)
 //     wait 0.3 end                                       # the keyframe lasts 0.3 s
 //   ENDSTATE
+//   STARTSTATE                                 # an IK kick's swing (UT's kick_ik_0.skl)
+//     STARTCURVE LEG_LEFT                      # the kicking foot follows a curve relative to the ball
+//       controlpoint -0.06 -0.15 0.03 0 0 0 end          # x y z (m) roll pitch yaw (deg): 3 to 5 points
+//       controlpoint 0 0.1 0.03 0 ( -10 + $p ) 0 end     #   (values are expressions like any other)
+//       controlpoint 0 0.25 0.01 0 0 0 end
+//     ENDCURVE
+//     wait 0.25 end                                      # the curve takes the keyframe's wait (> 0)
+//   ENDSTATE
 //   ...
 //   ENDSKILL
 //   REFLECTSKILL getup_back getup_back_mirrored          # left <-> right mirror of a whole skill
@@ -31,19 +39,34 @@
 // 1. A keyframe's macros run once, in order, when it starts; the keyframe then lasts its wait (0 when it has
 // none) and the next one starts. The skill is done after its last keyframe's wait. Mirroring swaps left
 // and right joints and flips the sign of a joint whose mirrored axis is opposite (computed from the model's
-// joint axes, not from a table); a mirrored setfoot negates x, roll and yaw.
+// joint axes, not from a table); a mirrored setfoot negates x, roll and yaw, and so does a mirrored curve's
+// every control point.
+//
+// Curves (UT Austin Villa's IK kick, paper 001 section 5.1; frames in motion/ik_kick/kick_curve.hpp): during
+// a keyframe with a STARTCURVE, every cycle the leg's foot is placed at the curve's pose for t = (time in
+// the keyframe) / wait, relative to the ball (SkillPlayer::set_ball: MotionRequest::ball, the ball centre's
+// ground point in the levelled robot frame), and the leg's 6 joint targets are its IK solution (the nearest
+// clamped one when a pose is out of reach). Control point 0 is relative to the ball, points 1.. relative to
+// point 0 (the release's convention); the positions follow a Hermite spline through all points (tangents
+// 0.8 (P_{i+1} - P_{i-1}), zero at the ends), the angles are linear. The curve is placed where the ball is
+// when the keyframe starts (after the weight shift of the keyframes before it) and re-anchored to the ball
+// every cycle while t < 0.8, as the release does (so a ball estimate that settles while the foot winds up
+// is followed, and the end of the swing is not dragged by the struck ball). A keyframe has at most one
+// curve; with no ball known when it starts, its curve is skipped (the leg holds its targets).
 //
 // Errors (SkillError): "data/skills/getup.skl:12:9: unknown joint 'EFF_LL9'", "...: unknown parameter
 // '$kick_p9'", "...: expected 'end'", "...: setfoot target unreachable: <why>", a skill defined twice, a
 // REFLECTSKILL of an unknown skill, a joint the robot type does not have.
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "agent/core/parameters.hpp"
+#include "agent/motion/ik_kick/kick_curve.hpp"
 #include "agent/motion/skill_source.hpp"
 #include "robot/model.hpp"
 
@@ -61,16 +84,25 @@ struct SkillOp {
   double value = 0.0;     // rad for targets, factor for scales (unused for Reset)
 };
 
+// A keyframe's STARTCURVE, in SI units (rad).
+struct KeyframeCurve {
+  robot::LegSide leg = robot::LegSide::Right;  // the leg that follows it (the other one supports)
+  ik_kick::KickCurve curve;
+  std::string where;  // "file:line:col" of STARTCURVE
+};
+
 struct Keyframe {
   std::vector<SkillOp> ops;  // in file order; setfoot and reset are expanded into per-joint ops
   double wait = 0.0;         // s
   std::string where;         // "data/skills/getup.skl:12" (of STARTSTATE), for messages
+  std::optional<KeyframeCurve> curve;  // followed every cycle of the keyframe (after its ops ran)
 };
 
 struct Skill {
   std::string name;
   std::string where;  // file:line of STARTSKILL (or of REFLECTSKILL)
   std::vector<Keyframe> keyframes;
+  const robot::RobotModel* model = nullptr;  // the model it was expanded for (curves solve its leg IK)
   double duration() const;  // sum of waits
 };
 

@@ -32,6 +32,7 @@ Skill expand(const robot::RobotModel& model, const SkillSource& source) {
   Skill skill;
   skill.name = source.name;
   skill.where = source.where;
+  skill.model = &model;
   for (const auto& k : source.keyframes) {
     Keyframe out;
     out.wait = k.wait;
@@ -57,6 +58,16 @@ Skill expand(const robot::RobotModel& model, const SkillSource& source) {
         case Macro::Kind::SetFoot:
           for (const auto& op : setfoot_ops(model, m.limbs.front(), m.pose, m.where)) out.ops.push_back(op);
           break;
+        case Macro::Kind::Curve: {
+          std::vector<ik_kick::FootWaypoint> waypoints;
+          for (const auto& p : m.points) {
+            waypoints.push_back({Eigen::Vector3d(p[0], p[1], p[2]),
+                                 Eigen::Vector3d(p[3], p[4], p[5]) * kRadPerDeg});
+          }
+          const auto leg = m.limbs.front() == Limb::LegLeft ? robot::LegSide::Left : robot::LegSide::Right;
+          out.curve.emplace(KeyframeCurve{leg, ik_kick::KickCurve(std::move(waypoints)), m.where});
+          break;
+        }
       }
     }
     skill.keyframes.push_back(std::move(out));
@@ -83,6 +94,11 @@ SkillSource mirror(const robot::RobotModel& model, const SkillSource& source, st
         m.pose[0] = -m.pose[0];  // x (right)
         m.pose[3] = -m.pose[3];  // roll (about the forward axis)
         m.pose[5] = -m.pose[5];  // yaw
+      }
+      for (auto& p : m.points) {  // a curve's control points mirror as setfoot's pose
+        p[0] = -p[0];
+        p[3] = -p[3];
+        p[5] = -p[5];
       }
     }
     out.keyframes.push_back(std::move(mk));

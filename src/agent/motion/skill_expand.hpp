@@ -15,7 +15,7 @@ namespace kicklab::agent::skill_detail {
 Skill expand(const robot::RobotModel& model, const SkillSource& source);
 
 // The mirror image of `source` named `name`: joints swapped left <-> right with mirror_joint's signs, limbs
-// swapped, a setfoot moved to the other leg with x, roll and yaw negated.
+// swapped, a setfoot or a curve moved to the other leg with x, roll and yaw negated (every control point).
 SkillSource mirror(const robot::RobotModel& model, const SkillSource& source, std::string name,
                    std::string where);
 

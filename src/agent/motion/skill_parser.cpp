@@ -153,7 +153,15 @@ class Parser {
     bool has_wait = false;
     for (;;) {
       const Token t = next();
-      if (is_word(t, "ENDSTATE")) return k;
+      if (is_word(t, "ENDSTATE")) {
+        for (const auto& m : k.macros) {
+          if (m.kind == Macro::Kind::Curve && !(k.wait > 0.0)) {
+            throw SkillError(fmt::format("{}: a keyframe with a curve needs a wait > 0 (the curve's duration)",
+                                         m.where));
+          }
+        }
+        return k;
+      }
       if (is_word(t, "settar") || is_word(t, "inctar") || is_word(t, "setscale")) {
         Macro m;
         m.kind = t.text == "settar"   ? Macro::Kind::SetTarget
@@ -199,16 +207,56 @@ class Parser {
         k.wait = value();
         if (!(k.wait >= 0.0)) fail(wait_token, fmt::format("wait {} s: a wait must not be negative", k.wait));
         expect_end("wait's value");
-      } else if (t.kind == Token::Kind::Word &&
-                 (t.text == "stabilize" || t.text == "STARTCURVE" || t.text == "curve")) {
-        fail(t,
-             fmt::format("unsupported macro '{}' (settar, inctar, setscale, reset, setfoot, wait)", t.text));
+      } else if (is_word(t, "STARTCURVE")) {
+        for (const auto& m : k.macros) {
+          if (m.kind == Macro::Kind::Curve) fail(t, fmt::format("a second curve in one keyframe (first at {})", m.where));
+        }
+        k.macros.push_back(curve(t));
+      } else if (t.kind == Token::Kind::Word && (t.text == "stabilize" || t.text == "curve")) {
+        fail(t, fmt::format("unsupported macro '{}' (settar, inctar, setscale, reset, setfoot, STARTCURVE, wait)",
+                            t.text));
       } else {
         fail(t,
-             fmt::format("expected a macro (settar, inctar, setscale, reset, setfoot, wait) or ENDSTATE but "
-                         "found {}",
+             fmt::format("expected a macro (settar, inctar, setscale, reset, setfoot, STARTCURVE, wait) or "
+                         "ENDSTATE but found {}",
                          describe(t)));
       }
+    }
+  }
+
+  // STARTCURVE leg { controlpoint x y z roll pitch yaw end } ENDCURVE, 3 to 5 points (the paper's "three to
+  // five" waypoints per kick).
+  Macro curve(const Token& start) {
+    constexpr std::size_t kMinPoints = 3, kMaxPoints = 5;
+    Macro m;
+    m.kind = Macro::Kind::Curve;
+    m.where = at(start);
+    const Token l = next();
+    const auto limb = l.kind == Token::Kind::Word ? limb_by_name(l.text) : std::nullopt;
+    if (limb != Limb::LegLeft && limb != Limb::LegRight) {
+      fail(l, fmt::format("expected LEG_LEFT or LEG_RIGHT after STARTCURVE but found {}", describe(l)));
+    }
+    m.limbs.push_back(*limb);
+    for (;;) {
+      const Token t = next();
+      if (is_word(t, "ENDCURVE")) {
+        if (m.points.size() < kMinPoints) {
+          fail(t, fmt::format("a curve needs at least {} control points, this one has {}", kMinPoints,
+                              m.points.size()));
+        }
+        return m;
+      }
+      if (!is_word(t, "controlpoint")) {
+        fail(t, fmt::format("expected 'controlpoint' or ENDCURVE in the curve started at {} but found {}",
+                            m.where, describe(t)));
+      }
+      if (m.points.size() == kMaxPoints) {
+        fail(t, fmt::format("a curve has at most {} control points", kMaxPoints));
+      }
+      std::array<double, 6> p{};
+      for (double& v : p) v = value();
+      expect_end("controlpoint's six values (x y z roll pitch yaw)");
+      m.points.push_back(p);
     }
   }
 

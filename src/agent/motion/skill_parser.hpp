@@ -4,6 +4,8 @@
 //   keyframe  := STARTSTATE macro* ENDSTATE
 //   macro     := (settar | inctar | setscale) (joint value)+ end | reset limb+ end
 //              | setfoot leg value value value value value value end | wait value end
+//              | STARTCURVE leg point point point [point [point]] ENDCURVE
+//   point     := controlpoint value value value value value value end   (x y z m, roll pitch yaw deg)
 //   value     := unary   (binary operators only inside parentheses: "0 -1 0" is three values)
 //   expr      := term { (+|-) term } ;  term := unary { (*|/) unary } ;  unary := (-|+) unary | primary
 //   primary   := number | $parameter | ( expr )

@@ -1,5 +1,9 @@
 #include "agent/motion/skill_player.hpp"
 
+#include <algorithm>
+
+#include "robot/leg_ik.hpp"
+
 namespace kicklab::agent {
 
 namespace {
@@ -7,6 +11,9 @@ namespace {
 // Keyframe ends are sums of waits; a cycle that lands on one within this much counts as reaching it, so
 // 0.02 s steps through a 0.3 s wait take 15 cycles, not 16 (UT Austin Villa's skill.cc uses the same 1e-4).
 constexpr double kTimeEpsilon = 1e-4;
+
+// A curve follows the ball until this far through it (the release's Curve: re-anchored while t < 0.8).
+constexpr double kReanchorUntil = 0.8;
 
 }  // namespace
 
@@ -21,6 +28,7 @@ void SkillPlayer::start(const Skill& skill, const std::vector<double>& angles, J
   elapsed_ = 0.0;
   keyframe_end_ = 0.0;
   done_ = skill.keyframes.empty();
+  curve_on_ = false;
   if (!done_) enter(0, request);
 }
 
@@ -48,6 +56,34 @@ void SkillPlayer::enter(std::size_t k, JointRequest& request) {
     request.active[op.joint] = true;
   }
   keyframe_end_ += frame.wait;
+  curve_on_ = false;
+  if (frame.curve && ball_ && skill_->model != nullptr) {
+    const robot::LegSide support =
+        frame.curve->leg == robot::LegSide::Left ? robot::LegSide::Right : robot::LegSide::Left;
+    std::array<double, 6> support_angles{};
+    const auto joints = robot::leg_joints(*skill_->model, support);
+    for (std::size_t i = 0; i < joints.size(); ++i) support_angles[i] = request.target[joints[i]];
+    ground_ = ik_kick::ground_in_torso(*skill_->model, support, support_angles);
+    anchor_ = *ball_;
+    curve_on_ = true;
+    follow_curve(request);
+  }
+}
+
+void SkillPlayer::follow_curve(JointRequest& request) {
+  if (!curve_on_) return;
+  const Keyframe& frame = skill_->keyframes[keyframe_];
+  const double start = keyframe_end_ - frame.wait;
+  const double t = std::clamp((elapsed_ - start) / frame.wait, 0.0, 1.0);
+  if (t < kReanchorUntil && ball_) anchor_ = *ball_;
+  curve_target_ = frame.curve->curve.in_torso(t, ground_, anchor_);
+  // Out of reach: the nearest solution within the joint limits, as a joint target clamps anyway.
+  const robot::LegIkResult ik = robot::solve_leg_ik(*skill_->model, frame.curve->leg, curve_target_);
+  const auto joints = robot::leg_joints(*skill_->model, frame.curve->leg);
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    request.target[joints[i]] = ik.angles[i];
+    request.active[joints[i]] = true;
+  }
 }
 
 bool SkillPlayer::execute(double dt, JointRequest& request) {
@@ -61,6 +97,7 @@ bool SkillPlayer::execute(double dt, JointRequest& request) {
     }
     enter(keyframe_ + 1, request);
   }
+  follow_curve(request);
   return true;
 }
 

@@ -17,10 +17,13 @@ struct JointValue {
 };
 
 struct Macro {
-  enum class Kind { SetTarget, IncTarget, SetScale, Reset, SetFoot } kind = Kind::SetTarget;
+  enum class Kind { SetTarget, IncTarget, SetScale, Reset, SetFoot, Curve } kind = Kind::SetTarget;
   std::vector<JointValue> joints;  // SetTarget, IncTarget, SetScale
-  std::vector<Limb> limbs;         // Reset; SetFoot: exactly one leg
+  std::vector<Limb> limbs;         // Reset; SetFoot, Curve: exactly one leg
   std::array<double, 6> pose{};    // SetFoot: x y z (m), roll pitch yaw (deg), as written
+  // Curve (STARTCURVE): the control points x y z (m) roll pitch yaw (deg) as written; point 0 relative to
+  // the ball, the others' positions relative to point 0 (motion/ik_kick/kick_curve.hpp).
+  std::vector<std::array<double, 6>> points;
   std::string where;               // "file:line:col" of the macro's name
 };
 
