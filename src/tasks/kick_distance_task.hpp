@@ -13,6 +13,22 @@
 //
 // Seed: the ball's spot gets a seeded offset and the simulator and agent take the seed (noise on), so the
 // k trials of one candidate differ as the paper's did.
+//
+// The candidate reaches the kick as the agent's parameter layer (AgentConfig::param_overlay): a [param_kick]
+// table of the searched names (format_params writes the same text, for `--params`). One trial: the robot
+// appears, is moved to (start_x, start_y) facing +x and stands (the crouched stand) for settle_time_s; the
+// ball is put where the kick's own plan (agent/motion/param_kick, started from the robot's joint angles)
+// puts the kicking toe at the strike, touching its back (plus ball_gap_m ahead and the seeded offset of
+// +-ball_spread_m in x and y); then the agent's behaviour asks for the kick once. The ball has left the foot
+// once it is leave_distance_m from its spot; a fall (torso tilt beyond fall_tilt_deg) before that fails the
+// trial. Once the kick is over and the ball is leave_distance_m away the robot is removed (it cannot reach the
+// ball any more, and the ball alone costs nothing to simulate); the trial ends when the ball's speed is below
+// stop_speed_mps, it has left the field, or max_roll_s after the kick's end.
+//
+// [settings] (every key required; unknown key = OptError naming the file):
+//   robot_type, kick_leg ("right"|"left"), start_x, start_y, settle_time_s, ball_gap_m, ball_spread_m,
+//   leave_distance_m, stop_speed_mps, max_roll_s, fall_tilt_deg, fast_physics (bool: sim PhysicsMode::Fast,
+//   the same physics on fewer ODE rows, sim/fast_joint_groups.hpp)
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -36,13 +52,40 @@ struct KickDistanceResult {
   double trial_s = 0.0;       // s of simulated time of the whole trial
 };
 
+struct KickDistanceSettings {
+  int robot_type = 0;
+  std::string kick_leg = "right";
+  double start_x = 0.0, start_y = 0.0;
+  double settle_time_s = 0.0;
+  double ball_gap_m = 0.0, ball_spread_m = 0.0;
+  double leave_distance_m = 0.0;
+  double stop_speed_mps = 0.0;
+  double max_roll_s = 0.0;
+  double fall_tilt_deg = 0.0;
+  bool fast_physics = true;
+
+  // The task file's [settings]; OptError naming `origin` and the key.
+  static KickDistanceSettings from_toml(const toml::table& settings, const std::string& origin);
+};
+
 class KickDistanceTask : public OptimizationTask {
  public:
+  // `parameters`: the search space's names in order, each one of the kick's twelve (param_kick_names()).
+  KickDistanceTask(KickDistanceSettings settings, std::vector<std::string> parameters,
+                   std::filesystem::path data_dir = {});
   std::string_view name() const override { return "kick-distance"; }
   opt::TrialOutcome trial(const std::vector<double>& x, std::uint64_t seed) override;
   std::string format_params(const opt::SearchSpace& space, const std::vector<double>& x) const override;
   // One kick of the parameters x (the task file's full space, in its order).
-  virtual KickDistanceResult run(const std::vector<double>& x, std::uint64_t seed) = 0;
+  KickDistanceResult run(const std::vector<double>& x, std::uint64_t seed);
+  // The agent parameter layer of x (a [param_kick] table of the searched names).
+  std::string parameter_layer(const std::vector<double>& x) const;
+  const KickDistanceSettings& settings() const { return settings_; }
+
+ private:
+  KickDistanceSettings settings_;
+  std::vector<std::string> parameters_;
+  std::filesystem::path data_dir_;
 };
 
 // The task of a task file whose task = "kick-distance" (OptError naming the file for a bad setting).

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "tasks/kick_approach_task.hpp"
+#include "tasks/kick_distance_task.hpp"
 #include "tasks/leg_swing_task.hpp"
 
 namespace kicklab::tasks {
@@ -16,6 +17,7 @@ using TaskMaker = std::function<std::unique_ptr<OptimizationTask>(const opt::Tas
 const std::map<std::string, TaskMaker>& registry() {
   static const std::map<std::string, TaskMaker> tasks = {
       {"kick-approach", make_kick_approach_task},
+      {"kick-distance", [](const opt::TaskFile& f) -> std::unique_ptr<OptimizationTask> { return make_kick_distance_task(f); }},
       {"leg-swing", make_leg_swing_task},
   };
   return tasks;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace kicklab::agent {
 
@@ -30,6 +31,7 @@ MotionManager::MotionManager(const robot::RobotModel& model, const Parameters& p
       walker_(model, params, std::move(walk_sets)),
       head_yaw_(model.joint_by_effector("he1")),
       head_pitch_(model.joint_by_effector("he2")) {
+  kick_params_ = ParamKickParams::from(params);
   request_.resize(model.joints.size());
   velocities_.assign(model.joints.size(), 0.0);
   scan_amplitude_ = params.get("motion.head_scan.amplitude_deg") * kRadPerDeg;
@@ -59,6 +61,12 @@ void MotionManager::update(const MotionRequest& request, const BodyState& body, 
   const double dt = game.dt;
   player_.set_ball(request.ball);
   odometry_ = Odometry{};  // standing and skills move the torso on the spot
+  if (kicking_) {
+    play_kick(dt);
+    head(request, dt);
+    velocities_ = controller_.control(request_, angles_, dt);
+    return;
+  }
   if (update_walk(request, body, dt)) {
     if (!skill_sets_head_) head(request, dt);
     velocities_ = controller_.control(request_, angles_, dt);
@@ -69,6 +77,13 @@ void MotionManager::update(const MotionRequest& request, const BodyState& body, 
   const bool interruptible = standing_ || player_.current() == nullptr || player_.is_ready();
   const bool wants_stand = request.kind == MotionRequest::Kind::Stand || request.skill == kStandSkill;
   bool started = false;
+  if (interruptible && request.kind == MotionRequest::Kind::Kick) {
+    start_kick(request);
+    play_kick(dt);
+    head(request, dt);
+    velocities_ = controller_.control(request_, angles_, dt);
+    return;
+  }
   if (interruptible) {
     if (!wants_stand) {
       started = true;
@@ -110,7 +125,8 @@ bool MotionManager::update_walk(const MotionRequest& request, const BodyState& b
   // stand asked for after walking is the walk's own standstill (the release's STAND is the walk engine's
   // posture): switching to the crouched stand skill would be a posture change of its own. Only a skill
   // ends the walk.
-  const bool wants_skill = request.kind == MotionRequest::Kind::Skill && request.skill != kStandSkill;
+  const bool wants_skill = (request.kind == MotionRequest::Kind::Skill && request.skill != kStandSkill) ||
+                           request.kind == MotionRequest::Kind::Kick;
   const WalkCommand command =
       wants_walk ? request.walk : WalkCommand{0.0, 0.0, 0.0, std::string(walker_.set())};
   walker_.update(command, body, dt, request_);
@@ -124,6 +140,42 @@ bool MotionManager::update_walk(const MotionRequest& request, const BodyState& b
   walking_ = false;
   walker_.reset();
   return false;
+}
+
+void MotionManager::start_kick(const MotionRequest& request) {
+  const std::optional<robot::LegSide> leg = param_kick_leg(request.kick);
+  if (!leg) throw std::invalid_argument("motion: unknown kick '" + request.kick + "' (known: right, left)");
+  if (!kick_) kick_.emplace(model_, kick_params_);
+  kick_->start(*leg, angles_);
+  player_.stop();
+  playing_.clear();
+  standing_ = false;
+  skill_sets_head_ = false;
+  controller_.reset();
+  kicking_ = true;
+  kick_time_ = 0.0;
+}
+
+void MotionManager::play_kick(double dt) {
+  // This cycle's targets are the trajectory's at the end of the cycle: 2.04 s of kick = 102 cycles.
+  kick_time_ += dt;
+  const double t = std::min(kick_time_, kick_->duration());
+  kick_->targets(t, kick_targets_, &kick_rate_);
+  const KickPhase phase = kick_->phase(t);
+  const bool swinging = phase == KickPhase::Backward || phase == KickPhase::Strike || phase == KickPhase::Forward;
+  const double scale = swinging ? kick_params_.gain_scale : 1.0;
+  const double feed = swinging ? kick_params_.feed_forward : 0.0;
+  for (std::size_t j = 0; j < model_.joints.size(); ++j) {
+    if (j == head_yaw_ || j == head_pitch_) continue;
+    request_.target[j] = kick_targets_[j];
+    request_.scale[j] = scale;
+    request_.velocity[j] = feed * kick_rate_[j];
+    request_.active[j] = true;
+  }
+  if (kick_time_ >= kick_->duration() - 1e-9) {
+    kicking_ = false;  // the last targets are held until the next request takes over
+    std::fill(request_.velocity.begin(), request_.velocity.end(), 0.0);
+  }
 }
 
 MotionStatus MotionManager::status() const {

@@ -12,10 +12,19 @@
 //         standstill, which is the stand from then on: the release's STAND is the walk's posture); a
 //         Skill while walking stops it too and starts after motion.walk_cooldown_s at the standstill (the
 //         release's 0.5 s); a fall always wins at once (the get-up).
+//   Kick: Jouandeau & Hugel's parametrised kick (param_kick/param_kick.hpp) with the leg `request.kick`
+//         names ("right" or "left"), its numbers the agent Parameters' "param_kick.*" (so a candidate's
+//         param_overlay reaches it). It starts when a Skill would (at once from the stand; a walk stops
+//         first, as for a skill) and plays to its end (2.04 s) whatever is asked and even when the robot
+//         falls (the paper does not care about a fall after the strike); busy meanwhile; no odometry. The
+//         backward swing and the sweeps run the joint controller at param_kick.swing.gain_scale with the
+//         trajectory's rate fed forward (param_kick.swing.feed_forward). An unknown kick name is an
+//         std::invalid_argument naming the known ones.
 //   head: scanning (amplitude and period from "motion.head_scan.*" parameters) or held angles, unless
 //         the playing skill sets head targets itself.
 // Joint targets then go through the JointController (PID, joint_control.hpp).
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +34,7 @@
 #include "agent/motion/joint_control.hpp"
 #include "agent/motion/joint_request.hpp"
 #include "agent/motion/motion_request.hpp"
+#include "agent/motion/param_kick/param_kick.hpp"
 #include "agent/motion/skill.hpp"
 #include "agent/motion/skill_player.hpp"
 #include "agent/motion/walk_controller.hpp"
@@ -50,7 +60,11 @@ class MotionManager {
   const Odometry& odometry() const { return odometry_; }
   // The skill being played ("" when none), and whether it is still running.
   std::string_view playing() const;
-  bool busy() const { return !player_.is_ready(); }
+  bool busy() const { return !player_.is_ready() || kicking_; }
+  // The parametrised kick: playing now, and its plan (the last one started; nullptr before any).
+  bool kicking() const { return kicking_; }
+  const ParamKick* kick() const { return kick_ ? &*kick_ : nullptr; }
+  double kick_time() const { return kick_time_; }  // s since the kick started
   // This cycle's state for the behaviour's next decision.
   MotionStatus status() const;
   // Walking: stepping or in the walk's standstill before the stand takes over.
@@ -60,6 +74,8 @@ class MotionManager {
  private:
   void start(std::string_view name, const std::vector<double>& angles);
   void head(const MotionRequest& request, double dt);
+  void start_kick(const MotionRequest& request);
+  void play_kick(double dt);
   // The walk's turn: true when it produced this cycle's targets (walking, or stopping before the stand).
   bool update_walk(const MotionRequest& request, const BodyState& body, double dt);
 
@@ -76,6 +92,11 @@ class MotionManager {
   std::vector<double> velocities_;
   Odometry odometry_;
   std::string playing_;
+  ParamKickParams kick_params_;
+  std::optional<ParamKick> kick_;
+  bool kicking_ = false;
+  double kick_time_ = 0.0;                      // s
+  std::vector<double> kick_targets_, kick_rate_;  // this cycle's, model order
   bool standing_ = false;              // playing or holding the stand skill
   bool skill_sets_head_ = false;       // the current skill has head targets of its own
   std::size_t head_yaw_, head_pitch_;  // he1, he2 (npos when the model has none)
