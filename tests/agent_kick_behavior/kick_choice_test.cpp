@@ -191,7 +191,7 @@ TEST(KickBallBehavior, ApproachesKicksWhenReachableAndEndsWhenTheSkillHasPlayed)
   KickBall kb(params, {"initial", "positioning"}, {kForwardLeft, kForwardRight}, near_reach(), {5.0, 0.0});
   Scene s;
   s.ball.known = true;
-  s.self.position = {-1.0, 0.1};
+  s.self.position = {-1.0, 0.25};  // on the line from the ball through the right kick's pose (-0.2, 0.05)
   BehaviorOutput out;
   EXPECT_TRUE(kb.is_ready(s.in()));
   EXPECT_FALSE(kb.execute(s.in(), out));
@@ -202,12 +202,21 @@ TEST(KickBallBehavior, ApproachesKicksWhenReachableAndEndsWhenTheSkillHasPlayed)
   EXPECT_GT(out.motion.walk.forward, 0.5);
   EXPECT_FALSE(kb.detouring());
   EXPECT_NEAR(out.motion.head_pitch, p.head_pitch, 1e-12);
-  // 0.45 m from the ball, 0.25 from the pose: GoToTarget's ramp says 0.5, the cap near the ball 0.4.
+  EXPECT_TRUE(kb.in_lane());  // on the ball -> pose line beyond the pose, facing the target
+  // 0.45 m from the ball, 0.25 from the pose, in its lane: GoToTarget's ramp, 0.25 / 0.5 m = 0.5.
   s.self.position = {-0.45, 0.05};
   kb.execute(s.in(), out);
   EXPECT_EQ(kb.phase(), KickBall::Phase::Approach);
   EXPECT_EQ(out.motion.kind, MotionRequest::Kind::Walk);
-  EXPECT_NEAR(out.motion.walk.forward, p.near_ball_speed, 1e-9);
+  EXPECT_NEAR(out.motion.walk.forward, 0.5, 1e-9);
+  // Still stepping when the reach passes: the walk is stopped first (Stand), the kick asked for after.
+  s.self.position = {-0.2, 0.05};
+  s.motion.stepping = true;
+  s.motion.standing = false;
+  kb.execute(s.in(), out);
+  EXPECT_EQ(kb.phase(), KickBall::Phase::Stop);
+  EXPECT_EQ(out.motion.kind, MotionRequest::Kind::Stand);
+  s.motion.stepping = false;
   // At the pose: reachable, the kick's skill with the ball where the ground frame has it.
   s.self.position = {-0.2, 0.05};
   s.game.server_time = 3.0;
@@ -248,6 +257,17 @@ TEST(KickBallBehavior, GivesUpAKickNotStartedWhenTheBallLeavesAndDetoursRoundIt)
   EXPECT_EQ(kb.phase(), KickBall::Phase::Approach);
   EXPECT_EQ(out.motion.kind, MotionRequest::Kind::Walk);
   EXPECT_LT(kb.requested_time(), 0.0);
+  // Beside the ball facing the target: not in a lane, so first the staging point 0.15 m behind the pose.
+  KickBall side(params, {"initial", "positioning"}, {kForwardLeft, kForwardRight}, near_reach(), {5.0, 0.0});
+  s.self.position = {0.0, 0.6};
+  s.self.heading = 0.0;
+  side.execute(s.in(), out);
+  EXPECT_FALSE(side.in_lane());
+  EXPECT_FALSE(side.detouring());
+  EXPECT_TRUE(staging_point(kick_pose(kForwardRight, {0.0, 0.0}, {5.0, 0.0}), {0.0, 0.0}, 0.15)
+                  .isApprox(Eigen::Vector2d(-0.2 - 0.15 * 0.2 / std::hypot(0.2, 0.05),
+                                            0.05 + 0.15 * 0.05 / std::hypot(0.2, 0.05)),
+                            1e-12));
   // In front of the ball, facing it: both forward poses are behind it, so the walk goes round it first.
   KickBall front(params, {"initial", "positioning"}, {kForwardLeft, kForwardRight}, near_reach(), {5.0, 0.0});
   s.ball.position = {0.0, 0.0};
