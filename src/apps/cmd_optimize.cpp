@@ -1,5 +1,9 @@
-// `kicklab optimize TASK_FILE`: one optimization run (issue 7). The task file names the scenario, the
-// search space and the optimizer; the run goes through opt::run_optimization (src/opt/run/run.hpp) with
+// `kicklab optimize TASK`: one optimization run (issues 7, 8). TASK is a task file or a task name
+// (`kick-distance` -> data/opt/tasks/kick_distance.toml). The task file names the scenario, the search
+// space and the optimizer; --class searches one of its [subsets] (the others held at their initial values,
+// which --from takes from a previous run's best), --trials sets k. The preparation is
+// experiments/task_run.hpp's (shared with `kicklab experiment`); the run goes through
+// opt::run_optimization (src/opt/run/run.hpp) with
 // J local worker processes, or, started by mpirun/srun, with rank 0 optimizing and every other rank
 // evaluating. The run folder is printed at the end; `--resume DIR` continues a stopped run exactly.
 //
@@ -34,6 +38,7 @@
 #include <vector>
 
 #include "apps/commands.hpp"
+#include "experiments/task_run.hpp"
 #include "opt/eval/local_pool.hpp"
 #include "opt/eval/mpi_evaluator.hpp"
 #include "opt/eval/pool_settings.hpp"
@@ -62,6 +67,9 @@ struct UsageError : std::runtime_error {
 struct OptimizeArgs {
   std::string task_file;
   std::string optimizer;
+  std::string subset;
+  std::string from;
+  std::string trials;
   std::string jobs;
   std::string seed;
   std::string max_evaluations;
@@ -114,29 +122,8 @@ std::string timestamp() {
   return buffer;
 }
 
-// The task file's text with its top-level `optimizer = ...` line replaced when --optimizer chose another,
-// so that task.toml says what the run used (resume rebuilds the optimizer from it) and keeps its comments.
-std::string task_copy(const opt::TaskFile& file, const std::string& text, const std::string& optimizer) {
-  if (optimizer == file.optimizer) return text;
-  const toml::table root = toml::parse(text, file.path.string());
-  const toml::node* node = root.get("optimizer");
-  const auto line_number = static_cast<long>(node->source().begin.line);
-  std::istringstream in(text);
-  std::string out;
-  long n = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++n;
-    if (n == line_number) {
-      line = fmt::format("optimizer = \"{}\"  # --optimizer {} (the task file says \"{}\")", optimizer, optimizer,
-                         file.optimizer);
-    }
-    out += line + "\n";
-  }
-  return out;
-}
-
 // The trial function every worker runs: the task's trial, behind the test hook above.
-opt::TrialFunction trial_function(std::shared_ptr<tasks::OptimizationTask> task, std::uint64_t run_seed) {
+opt::TrialFunction trial_function(opt::TrialFunction task_trial, std::uint64_t run_seed) {
   std::optional<std::uint64_t> kill_seed;
   std::string kill_marker;
   if (const char* hook = std::getenv("KICKLAB_TEST_KILL_TRIAL")) {
@@ -149,7 +136,7 @@ opt::TrialFunction trial_function(std::shared_ptr<tasks::OptimizationTask> task,
     kill_seed = opt::trial_seed(run_seed, candidate, trial);
     kill_marker = h.substr(b + 1);
   }
-  return [task, kill_seed, kill_marker](const std::vector<double>& x, std::uint64_t seed) {
+  return [task_trial, kill_seed, kill_marker](const std::vector<double>& x, std::uint64_t seed) {
     if (kill_seed && seed == *kill_seed) {
       const int fd = ::open(kill_marker.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0644);
       if (fd >= 0) {
@@ -157,7 +144,7 @@ opt::TrialFunction trial_function(std::shared_ptr<tasks::OptimizationTask> task,
         ::raise(SIGKILL);
       }
     }
-    return task->trial(x, seed);
+    return task_trial(x, seed);
   };
 }
 
@@ -169,6 +156,8 @@ int run_optimize(const OptimizeArgs& a) {
   if (a.list) {
     fmt::print("tasks:");
     for (const auto& n : tasks::optimization_task_names()) fmt::print(" {}", n);
+    fmt::print("\ntask files (by name):");
+    for (const auto& n : experiments::task_file_names()) fmt::print(" {}", n);
     fmt::print("\noptimizers:");
     for (const auto& n : opt::optimizer_names()) fmt::print(" {}", n);
     fmt::print("\n");
@@ -176,9 +165,11 @@ int run_optimize(const OptimizeArgs& a) {
   }
   if (!a.extras.empty()) throw UsageError("unexpected argument '" + a.extras.front() + "'");
   const bool resume = !a.resume.empty();
-  if (resume == !a.task_file.empty()) throw UsageError("give either TASK_FILE or --resume DIR");
-  if (resume && (!a.seed.empty() || !a.optimizer.empty() || !a.out.empty())) {
-    throw UsageError("--resume continues a run as it was started: no --seed, --optimizer or --out");
+  if (resume == !a.task_file.empty()) throw UsageError("give either TASK (a task file or name) or --resume DIR");
+  if (resume && (!a.seed.empty() || !a.optimizer.empty() || !a.out.empty() || !a.subset.empty() ||
+                 !a.from.empty() || !a.trials.empty())) {
+    throw UsageError(
+        "--resume continues a run as it was started: no --seed, --optimizer, --out, --class, --from or --trials");
   }
 
   opt::RunConfig config;
@@ -203,44 +194,41 @@ int run_optimize(const OptimizeArgs& a) {
   opt::PoolSettings pool;
   if (!a.trial_timeout.empty()) pool.timeout_s = parse_number<double>(a.trial_timeout, "--trial-timeout");
 
-  // The task file and the seed: the given ones, or the run folder's on resume.
-  std::string text;
-  opt::TaskFile file;
+  // The task file, the searched subset and the seed: the given ones, or the run folder's on resume.
+  experiments::TaskRunRequest request;
+  request.optimizer = a.optimizer;
+  if (!a.subset.empty()) request.subset = a.subset;
+  request.from = a.from;
+  if (!a.trials.empty()) {
+    request.trials = parse_number<int>(a.trials, "--trials");
+    if (request.trials < 1) throw UsageError("--trials must be >= 1");
+  }
+  if (!a.seed.empty()) request.seed = parse_number<std::uint64_t>(a.seed, "--seed");
+  experiments::PreparedRun run;
   try {
     if (resume) {
-      config.folder = a.resume;
-      if (!fs::is_directory(config.folder)) throw UsageError("--resume " + a.resume + ": no such run folder");
-      file = opt::load_task_file(config.folder / "task.toml");
-      config.seed = opt::run_folder::read_checkpoint(config.folder).seed;
+      if (!fs::is_directory(a.resume)) throw UsageError("--resume " + a.resume + ": no such run folder");
+      request.resume = a.resume;
     } else {
-      if (!fs::is_regular_file(a.task_file)) throw UsageError(a.task_file + ": no such task file");
-      text = opt::run_folder::read_text(a.task_file);
-      file = opt::load_task_file(a.task_file);
-      config.seed = a.seed.empty() ? 1 : parse_number<std::uint64_t>(a.seed, "--seed");
+      request.task_file = experiments::resolve_task_file(a.task_file);
     }
+    run = experiments::prepare_task_run(request);
   } catch (const opt::OptError& e) {
     throw UsageError(e.what());
   }
-  const std::string optimizer_name = a.optimizer.empty() ? file.optimizer : a.optimizer;
-  if (!resume) {
-    config.folder = a.out.empty() ? fs::path("runs") / fmt::format("{}-{}-{}-s{}", file.task, optimizer_name,
+  config.seed = run.seed;
+  const std::string& optimizer_name = run.optimizer_name;
+  const opt::TaskFile& file = run.file;
+  if (resume) {
+    config.folder = a.resume;
+  } else {
+    const std::string subset = run.search.subset.empty() ? "" : "-" + run.search.subset;
+    config.folder = a.out.empty() ? fs::path("runs") / fmt::format("{}{}-{}-{}-s{}", file.task, subset, optimizer_name,
                                                                     timestamp(), config.seed)
                                   : fs::path(a.out);
   }
-
-  std::shared_ptr<tasks::OptimizationTask> task;
-  std::unique_ptr<opt::Optimizer> optimizer;
-  try {
-    task = tasks::make_optimization_task(file);
-    const toml::node* settings = file.optimizer_settings.get(optimizer_name);
-    const toml::table no_settings;
-    optimizer = opt::make_optimizer(optimizer_name, file.space, settings ? *settings->as_table() : no_settings,
-                                    file.trials, config.seed,
-                                    file.path.string() + ": [optimizer_settings." + optimizer_name + "]");
-  } catch (const opt::OptError& e) {
-    throw UsageError(e.what());
-  }
-  const opt::TrialFunction trial = trial_function(task, config.seed);
+  std::unique_ptr<opt::Optimizer>& optimizer = run.optimizer;
+  const opt::TrialFunction trial = trial_function(run.trial(), config.seed);
 
   // The evaluator: under mpirun/srun rank 0 optimizes and every other rank runs trials until rank 0 is
   // done (the session outlives the evaluator: it is declared first); J local worker processes otherwise.
@@ -266,15 +254,13 @@ int run_optimize(const OptimizeArgs& a) {
     if (fs::exists(config.folder / "checkpoint.json")) {
       throw UsageError(config.folder.string() + " already holds a run: --resume it or choose another --out");
     }
-    fs::create_directories(config.folder);
-    opt::run_folder::write_atomically(config.folder / "task.toml", task_copy(file, text, optimizer_name));
+    experiments::write_run_files(run, config.folder);
   }
   const std::atomic<bool>& stop = opt::install_stop_signals();
-  const opt::SearchSpace& space = file.space;
-  const auto write_params = [&task](const opt::SearchSpace& s, const std::vector<double>& x) {
-    return task->format_params(s, x);
-  };
-  const opt::RunSummary summary = opt::run_optimization(*optimizer, *evaluator, space, config, write_params, stop);
+  const opt::SearchSpace& space = run.search.searched;
+  config.subspace = &run.search;
+  const opt::RunSummary summary =
+      opt::run_optimization(*optimizer, *evaluator, space, config, run.params_writer(), stop);
   // A rank that died or hangs keeps MPI_Finalize waiting forever (OpenMPI 4.1's finalize waits for every
   // rank, --enable-recovery or not): the folder is written, so the result is printed and the job ended
   // with MPI_Abort(0) instead.
@@ -293,6 +279,10 @@ int run_optimize(const OptimizeArgs& a) {
     j["stopped"] = summary.stopped;
     j["optimizer"] = optimizer_name;
     j["seed"] = config.seed;
+    j["class"] = run.search.subset;
+    j["trials"] = run.trials;
+    j["fixed"] = run.search.fixed();
+    j["params"] = opt::run_folder::named(run.search.full, run.search.expand(summary.best));
     fmt::print("{}\n", j.dump(2));
   } else {
     fmt::print("run folder: {}\n", config.folder.string());
@@ -300,8 +290,16 @@ int run_optimize(const OptimizeArgs& a) {
     for (std::size_t i = 0; i < space.size(); ++i) {
       params += fmt::format("{}{} = {:.6g}", i == 0 ? "" : ", ", space[i].name, summary.best[i]);
     }
-    fmt::print("best fitness {:.6g} after {} evaluations in {:.1f} s ({}): {}\n", summary.best_fitness,
-               summary.evaluations, summary.seconds, summary.stopped, params);
+    fmt::print("best fitness {:.6g} after {} evaluations of {} trials in {:.1f} s ({}): {}\n", summary.best_fitness,
+               summary.evaluations, run.trials, summary.seconds, summary.stopped, params);
+    if (!run.search.is_full()) {
+      std::string held;
+      const nlohmann::json fixed = run.search.fixed();
+      for (const auto& [name, value] : fixed.items()) {
+        held += fmt::format("{}{} = {:.6g}", held.empty() ? "" : ", ", name, value.get<double>());
+      }
+      fmt::print("class {} searched; held: {}\n", run.search.subset, held);
+    }
   }
   std::fflush(stdout);
   if (stuck) mpi->abort(0);
@@ -316,12 +314,20 @@ void register_optimize_command(CLI::App& app) {
       "optimize",
       "optimize a task's parameters (CMA-ES, CLOP, the pickOut evolution) on local workers or MPI ranks; "
       "writes a run folder (history.jsonl, checkpoint.json, best.params, summary.json)");
-  cmd->add_option("TASK_FILE", a->task_file, "the task file (data/opt/tasks/*.toml)");
-  cmd->add_option("--optimizer", a->optimizer, "cmaes | clop | evolution (default: the task file's)");
+  cmd->add_option("TASK", a->task_file,
+                  "the task file, or a task name: kick-distance -> data/opt/tasks/kick_distance.toml");
+  cmd->add_option("--optimizer,--method", a->optimizer, "cmaes | clop | evolution (default: the task file's)");
+  cmd->add_option("--class", a->subset,
+                  "search this [subsets] entry of the task file (C1, C2, C3), the others held at their initial "
+                  "values (default: the file's `subset`, else every parameter)");
+  cmd->add_option("--from", a->from,
+                  "initial values of same-named parameters from a previous run's best (its folder or summary.json)");
+  cmd->add_option("--trials", a->trials, "trials per candidate, k (default: the task file's)");
   cmd->add_option("--jobs,-j", a->jobs, "local worker processes (default: all cores; ignored under mpirun)");
   cmd->add_option("--seed", a->seed, "the run's seed: optimizer and trial seeds (default 1)");
-  cmd->add_option("--max-evaluations", a->max_evaluations,
-                  "stop after this many candidates (at the end of the batch that reaches it)");
+  cmd->add_option("--max-evaluations,--iterations", a->max_evaluations,
+                  "stop after this many candidates, each of k trials (Alg. 1's iterations; at the end of the batch "
+                  "that reaches it)");
   cmd->add_option("--budget", a->budget, "stop after this many wall seconds (between batches)");
   cmd->add_option("--trial-timeout", a->trial_timeout,
                   "a worker running one trial longer is killed and the trial given to another (s)");

@@ -12,6 +12,7 @@ void register_snapshot_command(CLI::App& app);  // cmd_snapshot.cpp
 void register_agent_command(CLI::App& app);     // cmd_agent.cpp
 void register_plot_command(CLI::App& app);      // cmd_plot.cpp
 void register_optimize_command(CLI::App& app);  // cmd_optimize.cpp
+void register_experiment_command(CLI::App& app);  // cmd_experiment.cpp
 
 void register_commands(CLI::App& app) {
   register_server_command(app);
@@ -24,6 +25,7 @@ void register_commands(CLI::App& app) {
   register_agent_command(app);
   register_plot_command(app);
   register_optimize_command(app);
+  register_experiment_command(app);
 }
 
 }  // namespace kicklab::apps

@@ -228,6 +228,40 @@ TEST(OptPlot, TaskFileOrdersTheParameters) {
   EXPECT_DOUBLE_EQ(h.rows[5].x[1], 5.0);  // a of row 5
   reorder(h, {"c", "a"});                 // not the same set of names: unchanged
   EXPECT_EQ(h.names.size(), 3u);
+  // A run of a subset: the task's order holds more names than the history.
+  reorder(h, {"d", "b", "e", "a", "c"});
+  EXPECT_EQ(h.names, (std::vector<std::string>{"b", "a", "c"}));
+  EXPECT_DOUBLE_EQ(h.rows[5].x[1], 5.0);  // a of row 5
+}
+
+// Fig. 6 of the kick paper: final ball positions, one colour per class.
+TEST(OptPlot, PointSeriesHaveTheirColours) {
+  const fs::path png = testing::unique_temp_path("points.png");
+  std::vector<PointSeries> series;
+  for (std::size_t c = 0; c < 4; ++c) {
+    PointSeries s;
+    s.name = c == 0 ? "expert" : "C" + std::to_string(c);
+    s.colour = series_colour(c);
+    for (int i = 0; i < 3; ++i) s.points.emplace_back(7.0 + 1.0 * static_cast<double>(c), -1.0 + 0.4 * i);
+    series.push_back(s);
+  }
+  series[0].points.emplace_back(std::nan(""), 0.0);  // not shown, not in the axes' range
+  PlotOptions options;
+  plot_points(series, "longitudinal [m]", "lateral [m]", "final ball positions", png, options);
+  const Frame f = points_frame(series, options);
+  EXPECT_LT(f.x.lo, 7.0);
+  EXPECT_GT(f.x.hi, 10.0);
+  const Image img = load(png);
+  EXPECT_EQ(img.width(), options.width);
+  for (const PointSeries& s : series) {
+    for (const auto& [x, y] : s.points) {
+      if (!std::isfinite(x)) continue;
+      expect_colour(img.pixel(f.px(x), f.py(y)), s.colour, s.name);
+    }
+  }
+  EXPECT_NE(series_colour(1).r, series_colour(2).r);
+  EXPECT_THROW(points_frame({PointSeries{}}, options), OptError);
+  fs::remove(png);
 }
 
 }  // namespace

@@ -47,10 +47,13 @@ std::size_t History::index_of(const std::string& name) const {
 }
 
 void reorder(History& h, const std::vector<std::string>& order) {
+  // The names of `order` that the history has (a subset search records only its searched parameters).
+  std::vector<std::string> names;
   std::vector<std::size_t> from;
   for (const std::string& name : order) {
     const auto it = std::find(h.names.begin(), h.names.end(), name);
-    if (it == h.names.end()) return;
+    if (it == h.names.end()) continue;
+    names.push_back(name);
     from.push_back(static_cast<std::size_t>(it - h.names.begin()));
   }
   if (from.size() != h.names.size()) return;
@@ -59,7 +62,7 @@ void reorder(History& h, const std::vector<std::string>& order) {
     for (std::size_t i : from) x.push_back(r.x[i]);
     r.x = std::move(x);
   }
-  h.names = order;
+  h.names = std::move(names);
 }
 
 History read_history(const std::filesystem::path& file) {

@@ -31,7 +31,8 @@ struct History {
 History read_history(const std::filesystem::path& file);
 
 // Puts the parameters in the order of `order` (the task's; history.jsonl's "x" objects are written with
-// sorted keys). Does nothing unless `order` holds exactly the history's names.
+// sorted keys). `order` may hold more names (a run that searched a subset of the task's parameters);
+// does nothing unless it holds every one of the history's names.
 void reorder(History& h, const std::vector<std::string>& order);
 
 }  // namespace kicklab::opt

@@ -299,6 +299,62 @@ void plot_scatter(const History& h, std::size_t x, std::size_t y, const fs::path
   canvas.write(png);
 }
 
+Rgb series_colour(std::size_t i) {
+  static const Rgb colours[] = {{0.0, 0.0, 0.0}, {0.85, 0.1, 0.1}, {0.0, 0.6, 0.0}, {0.0, 0.3, 0.9},
+                                {0.9, 0.55, 0.0}, {0.6, 0.2, 0.7}, {0.0, 0.65, 0.65}, {0.5, 0.5, 0.5}};
+  return colours[i % std::size(colours)];
+}
+
+Frame points_frame(const std::vector<PointSeries>& series, const PlotOptions& options) {
+  check_size(options);
+  double xlo = std::numeric_limits<double>::infinity(), xhi = -xlo, ylo = xlo, yhi = -xlo;
+  for (const PointSeries& s : series) {
+    for (const auto& [x, y] : s.points) {
+      if (!std::isfinite(x) || !std::isfinite(y)) continue;
+      xlo = std::min(xlo, x);
+      xhi = std::max(xhi, x);
+      ylo = std::min(ylo, y);
+      yhi = std::max(yhi, y);
+    }
+  }
+  if (!std::isfinite(xlo)) throw OptError("plot: no finite point to show");
+  Frame f;
+  f.width = options.width;
+  f.height = options.height;
+  f.x = nice_range(xlo, xhi);
+  f.y = nice_range(ylo, yhi);
+  return f;
+}
+
+void plot_points(const std::vector<PointSeries>& series, const std::string& x_title, const std::string& y_title,
+                 const std::string& title, const fs::path& png, const PlotOptions& options) {
+  const Frame f = points_frame(series, options);
+  Canvas canvas(f.width, f.height);
+  cairo_t* cr = canvas.cr();
+  draw_axes(cr, f, x_title, y_title, title);
+  // The legend right-aligned in the top margin, in the series' order read from the left.
+  double x = f.width - f.right;
+  for (auto it = series.rbegin(); it != series.rend(); ++it) {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, it->name.c_str(), &e);
+    x -= e.x_advance;
+    colour(cr, kInk);
+    text(cr, it->name, x, 0.5 * f.top, 0.0, 0.5);
+    x -= kScatterDotRadius + 4.0;
+    dot(cr, x, 0.5 * f.top, kScatterDotRadius, it->colour);
+    x -= kScatterDotRadius + 14.0;
+  }
+  cairo_save(cr);
+  clip_to_plot(cr, f);
+  for (const PointSeries& s : series) {
+    for (const auto& [px, py] : s.points) {
+      if (std::isfinite(px) && std::isfinite(py)) dot(cr, f.px(px), f.py(py), kScatterDotRadius, s.colour);
+    }
+  }
+  cairo_restore(cr);
+  canvas.write(png);
+}
+
 std::string scatter_file_name(const std::string& x, const std::string& y, const PlotOptions& options) {
   std::string name = safe(x) + "__" + safe(y);
   if (options.from > 0 || options.to >= 0) {

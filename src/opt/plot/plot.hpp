@@ -44,6 +44,19 @@ void plot_fitness(const History& h, const std::filesystem::path& png, const Plot
 void plot_scatter(const History& h, std::size_t x, std::size_t y, const std::filesystem::path& png,
                   const PlotOptions& options);
 
+// Points of several named series, one colour each, with a legend (Fig. 6 of Jouandeau & Hugel: the final
+// ball positions of the test kicks per class). The axes take every finite point; a series may be empty.
+struct PointSeries {
+  std::string name;
+  Rgb colour;
+  std::vector<std::pair<double, double>> points;
+};
+Frame points_frame(const std::vector<PointSeries>& series, const PlotOptions& options);
+void plot_points(const std::vector<PointSeries>& series, const std::string& x_title, const std::string& y_title,
+                 const std::string& title, const std::filesystem::path& png, const PlotOptions& options);
+// Distinct colours for series i = 0, 1, ... (cycling after eight).
+Rgb series_colour(std::size_t i);
+
 // The file name of a scatter plot: both names with characters other than [A-Za-z0-9_.-] as '_'.
 std::string scatter_file_name(const std::string& x, const std::string& y, const PlotOptions& options);
 

@@ -30,7 +30,8 @@ std::string progress_line(const ProgressState& s) {
     eta = static_cast<double>(std::max(0L, s.max_evaluations - s.evaluations)) / rate;
   }
   if (s.budget_s > 0.0) eta = std::min(eta, std::max(0.0, s.budget_s - s.elapsed_s));
-  std::string line = s.max_evaluations > 0 ? fmt::format("eval {}/{}", s.evaluations, s.max_evaluations)
+  std::string line = s.label.empty() ? std::string() : s.label + "  ";
+  line += s.max_evaluations > 0 ? fmt::format("eval {}/{}", s.evaluations, s.max_evaluations)
                                            : fmt::format("eval {}", s.evaluations);
   line += fmt::format("  {:.2f}/s", rate);
   if (std::isfinite(eta)) line += "  ETA " + duration(eta);

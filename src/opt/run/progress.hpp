@@ -14,9 +14,10 @@ struct ProgressState {
   double budget_s = 0.0;       // 0: none
   double best_fitness = 0.0;
   bool has_best = false;
+  std::string label;           // prefix ("C1"), "" none
 };
 
-// "eval 120/400  3.2/s  ETA 1m27s  best 2.3415" (no newline).
+// "eval 120/400  3.2/s  ETA 1m27s  best 2.3415" (no newline); "C1  eval ..." with a label.
 std::string progress_line(const ProgressState& s);
 
 class ProgressLine {

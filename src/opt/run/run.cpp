@@ -32,7 +32,7 @@ void append_line(const fs::path& file, const std::string& line) {
   out << line << '\n';
 }
 
-nlohmann::json summary_json(const SearchSpace& space, const RunSummary& s) {
+nlohmann::json summary_json(const SearchSpace& space, const RunSummary& s, const SubspaceSearch* subspace) {
   nlohmann::json j;
   // -inf (no tell yet) has no JSON number: null then.
   j["best_fitness"] = std::isfinite(s.best_fitness) ? nlohmann::json(s.best_fitness) : nlohmann::json();
@@ -40,6 +40,12 @@ nlohmann::json summary_json(const SearchSpace& space, const RunSummary& s) {
   j["evaluations"] = s.evaluations;
   j["seconds"] = s.seconds;
   j["stopped"] = s.stopped;
+  if (subspace != nullptr && s.best.size() == subspace->searched.size()) {
+    j["subset"] = subspace->subset;
+    j["searched"] = subspace->searched.names();
+    j["fixed"] = subspace->fixed();
+    j["params"] = run_folder::named(subspace->full, subspace->expand(s.best));
+  }
   return j;
 }
 
@@ -110,9 +116,12 @@ RunSummary run_optimization(Optimizer& optimizer, Evaluator& evaluator, const Se
     p.budget_s = config.budget_s;
     p.best_fitness = summary.best_fitness;
     p.has_best = std::isfinite(summary.best_fitness);
+    p.label = config.label;
     progress.update(p);
   };
 
+  const bool with_fixed = config.subspace != nullptr && !config.subspace->is_full();
+  const nlohmann::json fixed = with_fixed ? config.subspace->fixed() : nlohmann::json();
   for (;;) {
     // Limits are checked between batches: a batch in flight is finished (or, on a stop, abandoned).
     if (stop.load()) {
@@ -159,10 +168,10 @@ RunSummary run_optimization(Optimizer& optimizer, Evaluator& evaluator, const Se
       const Evaluation& e = result->evaluations[i];
       const std::vector<TrialRecord> none;
       const std::vector<TrialRecord>& records = i < result->records.size() ? result->records[i] : none;
-      lines += run_folder::history_line(state.evaluations + static_cast<long>(i), space, e, records, config.seed,
-                                        verdicts[i], best_fitness, now)
-                   .dump() +
-               "\n";
+      nlohmann::json line = run_folder::history_line(state.evaluations + static_cast<long>(i), space, e, records,
+                                                     config.seed, verdicts[i], best_fitness, now);
+      if (with_fixed) line["fixed"] = fixed;
+      lines += line.dump() + "\n";
     }
     {
       std::ofstream out(history, std::ios::app | std::ios::binary);
@@ -188,7 +197,7 @@ RunSummary run_optimization(Optimizer& optimizer, Evaluator& evaluator, const Se
   summary.evaluations = state.evaluations;
   summary.seconds = elapsed();
   write_best();
-  run_folder::write_atomically(config.folder / "summary.json", summary_json(space, summary).dump(2) + "\n");
+  run_folder::write_atomically(config.folder / "summary.json", summary_json(space, summary, config.subspace).dump(2) + "\n");
   return summary;
 }
 

@@ -13,6 +13,10 @@
 //   best.params      the best parameters in the task's own format (OptimizationTask::format_params),
 //                    rewritten whenever the best changes and at the end
 //   summary.json     {"best_fitness", "best": {"<name>": value}, "evaluations", "seconds", "stopped": why}
+//                    and, for a search of a subset (RunConfig::subspace): "subset", "searched": [names],
+//                    "fixed": {held name: value}, "params": {every name: value} (the task's full x)
+//   search.json      what was searched (subspace.hpp; written by the caller, read back on --resume)
+// A history line of a subset search has "x" = the searched parameters only and "fixed" = the held ones.
 //
 // Stop: a SIGINT/SIGTERM (or the stop flag) ends the run after the batch in flight is abandoned; the
 // checkpoint and history stay those of the last tell(), so --resume asks that batch again with the same
@@ -27,6 +31,7 @@
 
 #include "opt/evaluator.hpp"
 #include "opt/optimizer.hpp"
+#include "opt/run/subspace.hpp"
 #include "opt/space.hpp"
 
 namespace kicklab::opt {
@@ -39,6 +44,10 @@ struct RunConfig {
   bool resume = false;
   std::string command_line;
   bool progress = true;           // the progress line on a terminal (never when stderr is not a tty)
+  std::string label;              // the progress line's prefix (an experiment's class name); "" none
+  // The search of a subset: `space` given to run_optimization is subspace->searched; the held values go
+  // into the history and summary (nullptr: a search of every parameter, nothing more is written).
+  const SubspaceSearch* subspace = nullptr;
 };
 
 struct RunSummary {
