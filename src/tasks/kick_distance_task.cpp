@@ -25,7 +25,6 @@ namespace kicklab::tasks {
 namespace {
 
 constexpr double kCycle = 0.02;  // s, rcssserver3d's step
-constexpr double kDegree = std::numbers::pi / 180.0;
 // The trainer's move turns the torso to an absolute yaw whose 0 faces +y (rcssserver3d.md 7).
 constexpr double kMoveYawOfPlusX = -90.0;
 constexpr int kMaxSceneCycles = 50;  // cycles for the server to build the robot and confirm its number
@@ -77,16 +76,12 @@ class KickOnce : public agent::Behavior {
   bool go_ = false, asked_ = false, done_ = false;
 };
 
-double torso_up_z(const sim::World& world, sim::RobotId robot) {
-  return (world.torso_pose(robot).rotation() * Eigen::Vector3d::UnitZ()).z();
-}
-
 }  // namespace
 
 KickDistanceSettings KickDistanceSettings::from_toml(const toml::table& t, const std::string& origin) {
   static const std::set<std::string> keys = {
       "robot_type",       "kick_leg",       "start_x",    "start_y",       "settle_time_s", "ball_gap_m",
-      "ball_spread_m",    "leave_distance_m", "stop_speed_mps", "max_roll_s", "fall_tilt_deg", "fast_physics"};
+      "ball_spread_m",    "leave_distance_m", "stop_speed_mps", "max_roll_s", "fall_height_m", "follow_s", "fast_physics"};
   for (const auto& [key, value] : t) {
     if (!keys.contains(std::string(key.str()))) {
       throw opt::OptError(origin + ":" + std::to_string(value.source().begin.line) + ": unknown key settings." +
@@ -110,10 +105,8 @@ KickDistanceSettings KickDistanceSettings::from_toml(const toml::table& t, const
   s.leave_distance_m = positive(t, "leave_distance_m", origin);
   s.stop_speed_mps = positive(t, "stop_speed_mps", origin);
   s.max_roll_s = nonnegative(t, "max_roll_s", origin);
-  s.fall_tilt_deg = number(t, "fall_tilt_deg", origin);
-  if (s.fall_tilt_deg <= 0.0 || s.fall_tilt_deg >= 90.0) {
-    throw opt::OptError(origin + ": settings.fall_tilt_deg must be in (0, 90)");
-  }
+  s.fall_height_m = positive(t, "fall_height_m", origin);
+  s.follow_s = nonnegative(t, "follow_s", origin);
   const toml::node* fast = t.get("fast_physics");
   if (fast == nullptr || !fast->is_boolean()) throw opt::OptError(origin + ": settings.fast_physics must be true or false");
   s.fast_physics = *fast->value<bool>();
@@ -219,7 +212,6 @@ KickDistanceResult KickDistanceTask::run(const std::vector<double>& x, std::uint
 
   kick_once.go();
   KickDistanceResult result;
-  const double min_up_z = std::cos(s.fall_tilt_deg * kDegree);
   const double kick_start = sim.server_time();
   const double duration = kick_params.duration();
   bool left_foot = false, robot_present = true, kick_over = false;
@@ -235,7 +227,7 @@ KickDistanceResult KickDistanceTask::run(const std::vector<double>& x, std::uint
     if (moved > s.leave_distance_m) left_foot = true;
     if (moved > 0.0 && sim.world().ball_velocity().norm() > s.stop_speed_mps) result.touched = true;
     if (robot_present) {
-      const bool fallen = torso_up_z(sim.world(), robot) < min_up_z;
+      const bool fallen = sim.world().torso_pose(robot).translation().z() < s.fall_height_m;
       if (fallen && !left_foot) {
         result.fell = true;
         break;
@@ -254,7 +246,8 @@ KickDistanceResult KickDistanceTask::run(const std::vector<double>& x, std::uint
       const bool stopped = sim.world().ball_velocity().head<2>().norm() < s.stop_speed_mps;
       const bool out = std::abs(ball.x()) > half_length || std::abs(ball.y()) > half_width;
       if (stopped || out) break;
-    } else if (kick_over && !left_foot && sim.world().ball_velocity().norm() < s.stop_speed_mps) {
+    } else if (kick_over && !left_foot && sim.server_time() > kick_end + s.follow_s &&
+               sim.world().ball_velocity().norm() < s.stop_speed_mps) {
       break;  // the kick is over and the ball did not go anywhere
     }
   }

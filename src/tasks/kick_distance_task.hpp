@@ -20,14 +20,14 @@
 // ball is put where the kick's own plan (agent/motion/param_kick, started from the robot's joint angles)
 // puts the kicking toe at the strike, touching its back (plus ball_gap_m ahead and the seeded offset of
 // +-ball_spread_m in x and y); then the agent's behaviour asks for the kick once. The ball has left the foot
-// once it is leave_distance_m from its spot; a fall (torso tilt beyond fall_tilt_deg) before that fails the
-// trial. Once the kick is over and the ball is leave_distance_m away the robot is removed (it cannot reach the
+// once it is leave_distance_m from its spot; a fall (the torso centre below fall_height_m: not a tilt, as the
+// backward position itself leans the torso 50 degrees) before that fails the trial. Once the kick is over and the ball is leave_distance_m away the robot is removed (it cannot reach the
 // ball any more, and the ball alone costs nothing to simulate); the trial ends when the ball's speed is below
 // stop_speed_mps, it has left the field, or max_roll_s after the kick's end.
 //
 // [settings] (every key required; unknown key = OptError naming the file):
 //   robot_type, kick_leg ("right"|"left"), start_x, start_y, settle_time_s, ball_gap_m, ball_spread_m,
-//   leave_distance_m, stop_speed_mps, max_roll_s, fall_tilt_deg, fast_physics (bool: sim PhysicsMode::Fast,
+//   leave_distance_m, stop_speed_mps, max_roll_s, fall_height_m, follow_s, fast_physics (bool: sim PhysicsMode::Fast,
 //   the same physics on fewer ODE rows, sim/fast_joint_groups.hpp)
 #include <cstdint>
 #include <filesystem>
@@ -61,7 +61,8 @@ struct KickDistanceSettings {
   double leave_distance_m = 0.0;
   double stop_speed_mps = 0.0;
   double max_roll_s = 0.0;
-  double fall_tilt_deg = 0.0;
+  double fall_height_m = 0.0;
+  double follow_s = 0.0;  // s after the kick's end before an untouched ball ends the trial
   bool fast_physics = true;
 
   // The task file's [settings]; OptError naming `origin` and the key.

@@ -78,7 +78,7 @@ void MotionManager::update(const MotionRequest& request, const BodyState& body, 
   const bool wants_stand = request.kind == MotionRequest::Kind::Stand || request.skill == kStandSkill;
   bool started = false;
   if (interruptible && request.kind == MotionRequest::Kind::Kick) {
-    start_kick(request);
+    start_kick(request, dt);
     play_kick(dt);
     head(request, dt);
     velocities_ = controller_.control(request_, angles_, dt);
@@ -142,11 +142,12 @@ bool MotionManager::update_walk(const MotionRequest& request, const BodyState& b
   return false;
 }
 
-void MotionManager::start_kick(const MotionRequest& request) {
+void MotionManager::start_kick(const MotionRequest& request, double dt) {
   const std::optional<robot::LegSide> leg = param_kick_leg(request.kick);
   if (!leg) throw std::invalid_argument("motion: unknown kick '" + request.kick + "' (known: right, left)");
   if (!kick_) kick_.emplace(model_, kick_params_);
   kick_->start(*leg, angles_);
+  kick_->sample(dt);
   player_.stop();
   playing_.clear();
   standing_ = false;
@@ -154,25 +155,29 @@ void MotionManager::start_kick(const MotionRequest& request) {
   controller_.reset();
   kicking_ = true;
   kick_time_ = 0.0;
+  kick_cycle_ = 0;
 }
 
 void MotionManager::play_kick(double dt) {
   // This cycle's targets are the trajectory's at the end of the cycle: 2.04 s of kick = 102 cycles.
   kick_time_ += dt;
+  ++kick_cycle_;
   const double t = std::min(kick_time_, kick_->duration());
-  kick_->targets(t, kick_targets_, &kick_rate_);
-  const KickPhase phase = kick_->phase(t);
+  const std::vector<double>& target = kick_->sampled(kick_cycle_);
+  const std::vector<double>& before = kick_->sampled(kick_cycle_ - 1);
+  const KickPhase phase = kick_->phase(t - 0.5 * dt);  // the phase this cycle moves through
   const bool swinging = phase == KickPhase::Backward || phase == KickPhase::Strike || phase == KickPhase::Forward;
   const double scale = swinging ? kick_params_.gain_scale : 1.0;
   const double feed = swinging ? kick_params_.feed_forward : 0.0;
   for (std::size_t j = 0; j < model_.joints.size(); ++j) {
     if (j == head_yaw_ || j == head_pitch_) continue;
-    request_.target[j] = kick_targets_[j];
+    request_.target[j] = target[j];
     request_.scale[j] = scale;
-    request_.velocity[j] = feed * kick_rate_[j];
+    // The trajectory's mean rate over this cycle (the samples are the cycles' targets).
+    request_.velocity[j] = feed * (target[j] - before[j]) / dt;
     request_.active[j] = true;
   }
-  if (kick_time_ >= kick_->duration() - 1e-9) {
+  if (kick_cycle_ + 1 >= kick_->samples()) {
     kicking_ = false;  // the last targets are held until the next request takes over
     std::fill(request_.velocity.begin(), request_.velocity.end(), 0.0);
   }

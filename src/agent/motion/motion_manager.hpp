@@ -74,7 +74,7 @@ class MotionManager {
  private:
   void start(std::string_view name, const std::vector<double>& angles);
   void head(const MotionRequest& request, double dt);
-  void start_kick(const MotionRequest& request);
+  void start_kick(const MotionRequest& request, double dt);
   void play_kick(double dt);
   // The walk's turn: true when it produced this cycle's targets (walking, or stopping before the stand).
   bool update_walk(const MotionRequest& request, const BodyState& body, double dt);
@@ -95,8 +95,8 @@ class MotionManager {
   ParamKickParams kick_params_;
   std::optional<ParamKick> kick_;
   bool kicking_ = false;
-  double kick_time_ = 0.0;                      // s
-  std::vector<double> kick_targets_, kick_rate_;  // this cycle's, model order
+  double kick_time_ = 0.0;  // s
+  std::size_t kick_cycle_ = 0;
   bool standing_ = false;              // playing or holding the stand skill
   bool skill_sets_head_ = false;       // the current skill has head targets of its own
   std::size_t head_yaw_, head_pitch_;  // he1, he2 (npos when the model has none)

@@ -93,6 +93,7 @@ ParamKickParams ParamKickParams::from(const Parameters& p) {
   k.gain_scale = p.get_positive(std::string(kPrefix) + "swing.gain_scale");
   k.feed_forward = get(p, "swing.feed_forward");
   k.reach_margin = get(p, "swing.reach_margin_m");
+  k.lead = get(p, "swing.lead_s");
   k.search_step = p.get_positive(std::string(kPrefix) + "ik.search_step_deg") * kRadPerDeg;
   k.search_max = get(p, "ik.search_max_deg") * kRadPerDeg;
   k.search_refine = static_cast<int>(get(p, "ik.search_refine"));
@@ -149,8 +150,17 @@ ParamKick::Leg ParamKick::solve_leg(robot::LegSide side, const Eigen::Isometry3d
   const Eigen::Vector3d back = torso.rotation().transpose() * -Eigen::Vector3d::UnitY();
   const Eigen::Isometry3d foot = within_reach(side, torso.inverse() * sole * Eigen::Translation3d(-sole_offset(side)),
                                               side == kicking_ ? &back : nullptr, pulled);
-  const robot::LegIkResult r = yaw_pitch == nullptr ? robot::solve_leg_ik(model_, side, foot)
-                                                    : robot::solve_leg_ik_with_yaw_pitch(model_, side, foot, *yaw_pitch);
+  // Solved freely first (rcssserver3d has two yaw-pitch hinges, no shared motor); when that needs a yaw-pitch
+  // beyond its range (the bent torso turns the feet's targets), again with the yaw-pitch at its limit and
+  // the foot's turn about its normal left free (a Newton search of full solves: only then).
+  (void)yaw_pitch;
+  robot::LegIkResult r = robot::solve_leg_ik(model_, side, foot);
+  if (!r.reachable) {
+    const robot::JointSpec& j = model_.joints[robot::leg_joints(model_, side)[0]];
+    const double limited = std::clamp(r.angles[0], j.min_angle, j.max_angle);
+    robot::LegIkResult fixed = robot::solve_leg_ik_with_yaw_pitch(model_, side, foot, limited);
+    if (fixed.reachable) r = std::move(fixed);
+  }
   // reachable here: within the joint limits (the stretch is reported separately by `why`).
   return Leg{r.angles, r.reachable, pulled ? std::string("beyond the leg's stretch") : r.why};
 }
@@ -390,6 +400,14 @@ void ParamKick::targets(double t, std::vector<double>& angles, std::vector<doubl
   rate->assign(angles.size(), 0.0);
   if (t + kRateStep > duration()) return;
   for (std::size_t j = 0; j < angles.size(); ++j) (*rate)[j] = (ahead[j] - angles[j]) / kRateStep;
+}
+
+void ParamKick::sample(double dt) {
+  const std::size_t n = static_cast<std::size_t>(std::ceil(duration() / dt - 1e-9));
+  samples_.resize(n + 1);
+  for (std::size_t k = 0; k <= n; ++k) {
+    targets(std::min(static_cast<double>(k) * dt + params_.lead, duration()), samples_[k]);
+  }
 }
 
 Eigen::Vector3d ParamKick::strike_toe() const {

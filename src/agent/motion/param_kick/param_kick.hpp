@@ -79,6 +79,7 @@ struct ParamKickParams {
   double swing_lateral = 0.0, gain_scale = 1.0, feed_forward = 0.0;
   double search_step = 0.0, search_max = 0.0;  // rad, the IK fallback's scan (param_kick.ik.*)
   int search_refine = 0;                        // bisection steps after the scan
+  double lead = 0.0;          // s the sampled targets run ahead of the kick's clock
   double reach_margin = 0.0;  // m short of the leg's full stretch a too-far foot target is pulled back to
 
   double duration() const;  // s, the sum of the phases
@@ -112,6 +113,12 @@ class ParamKick {
   // The joint targets (model order; legs from IK, arms as at the start; the head untouched) for time t s
   // after the start, with the targets' rate (rad/s) in `rate` when given.
   void targets(double t, std::vector<double>& angles, std::vector<double>* rate = nullptr) const;
+  // The targets sampled every `dt` s from 0 to the duration (the motion layer's cycles: IK once per cycle
+  // and kick, not per call). sampled(k) = targets(min(k dt + lead, duration)): the joints lag their targets
+  // (PID, the one-cycle effector delay), so the targets run param_kick.swing.lead_s ahead of the clock.
+  void sample(double dt);
+  std::size_t samples() const { return samples_.size(); }
+  const std::vector<double>& sampled(std::size_t k) const { return samples_[std::min(k, samples_.size() - 1)]; }
   KickFrame frame(double t) const;
   KickPhase phase(double t) const;
   double phase_end(KickPhase p) const;  // s from the start
@@ -176,6 +183,7 @@ class ParamKick {
   double leg_reach_[2] = {0.0, 0.0};             // m, hip pitch anchor to ankle pitch anchor, stretched
   double weight_sign_ = 1.0;                     // +1: support foot on the left (x < 0 side)
   std::vector<std::string> unreachable_;
+  std::vector<std::vector<double>> samples_;
 };
 
 }  // namespace kicklab::agent
