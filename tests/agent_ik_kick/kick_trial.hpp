@@ -48,6 +48,9 @@ class KickOnce : public agent::Behavior {
       out.motion.kind = agent::MotionRequest::Kind::Stand;
       return false;
     }
+    if (in.motion.busy && !started_ && std::getenv("KICKLAB_IK_DEBUG") && out.motion.ball) {
+      std::printf("kick starts with the ball estimate at (%.3f %.3f)\n", out.motion.ball->x(), out.motion.ball->y());
+    }
     if (in.motion.busy) started_ = true;
     if (started_ && !in.motion.busy) done_ = true;
     out.motion.kind = done_ ? agent::MotionRequest::Kind::Stand : agent::MotionRequest::Kind::Skill;
