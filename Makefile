@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all run test build deps configure bench clean
+.PHONY: all run test build deps configure bench optimize-kick clean
 
 all: build
 
@@ -33,6 +33,14 @@ test: build
 
 bench: build
 	./$(BUILD)/kicklab bench sim --json
+
+# Jouandeau & Hugel's Table IV on kicklab's simulator: the expert kick, C1, C2 (from C1's result) and C3,
+# each 1000 iterations of the evolution, then 50 test kicks of each; prints the table beside the paper's and
+# the folder (runs/kick-table4-...) with Figs. 3-6, table4.csv and results.json. E.g.
+# `make optimize-kick KICK_ARGS="--iterations 300 --jobs 2"`.
+KICK_ARGS ?=
+optimize-kick: build
+	./$(BUILD)/kicklab experiment kick-table4 $(KICK_ARGS)
 
 clean:
 	rm -rf $(BUILD)

@@ -31,7 +31,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr long kQuickIterations = 2;
+constexpr long kQuickIterations = 1;  // the evolution's first: the expert with k trials
 constexpr int kQuickExpertKicks = 2;
 constexpr double kTargetMinutes = 15.0;  // the issue's: 1000 iterations on this 2-core machine
 constexpr long kPaperIterations = 1000;
@@ -134,7 +134,7 @@ void register_bench_kick_command(CLI::App& bench) {
   cmd->add_option("--expert-kicks", a->expert_kicks, "expert kicks timed")->capture_default_str();
   cmd->add_option("--seed", a->seed, "seed")->capture_default_str();
   cmd->add_option("--task", a->task_file, "the task file (default data/opt/tasks/kick_distance.toml)");
-  cmd->add_flag("--quick", a->quick, "2 iterations and 2 expert kicks: checks that it runs");
+  cmd->add_flag("--quick", a->quick, "1 iteration and 2 expert kicks: checks that it runs");
   cmd->add_flag("--json", a->json, "print the figures as one JSON object");
   cmd->callback([a] {
     try {

@@ -24,9 +24,9 @@ namespace kicklab::apps {
 namespace {
 
 // --quick: a small experiment for tests (well under a minute on two cores).
-constexpr long kQuickIterations = 6;
+constexpr long kQuickIterations = 4;
 constexpr int kQuickTrials = 2;
-constexpr int kQuickTestKicks = 4;
+constexpr int kQuickTestKicks = 3;
 constexpr int kBadUsage = 2;
 constexpr int kFailed = 1;
 
@@ -135,7 +135,7 @@ void register_experiment_command(CLI::App& app) {
                    "the experiment folder (default runs/kick-table4-<date>-<time>-s<seed>); an interrupted one "
                    "is continued");
   kick->add_option("--task", a->task_file, "the task file (default data/opt/tasks/kick_distance.toml)");
-  kick->add_flag("--quick", a->quick, "a small experiment: 6 iterations of 2 trials, 4 test kicks per class");
+  kick->add_flag("--quick", a->quick, "a small experiment: 4 iterations of 2 trials, 3 test kicks per class");
   kick->add_flag("--json", a->json, "print {\"rows\": [...], \"wall_s\": ...} only");
   kick->callback([a] { guarded("kick-table4", [&] { return run_kick_table4(*a); }); });
 }

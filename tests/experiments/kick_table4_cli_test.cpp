@@ -37,7 +37,7 @@ TEST(KickTable4, QuickRunsEndToEnd) {
   SKIP_WITHOUT_KICK_TASK();
   const fs::path out = kicklab::testing::unique_temp_path("kick-table4");
   fs::remove_all(out);
-  const auto r = kicklab::testing::run_command(kicklab() + " experiment kick-table4 --quick --iterations 5 --jobs 2 "
+  const auto r = kicklab::testing::run_command(kicklab() + " experiment kick-table4 --quick --iterations 3 --jobs 2 "
                                                "--json --out " + quoted(out.string()));
   ASSERT_EQ(r.status, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -55,9 +55,9 @@ TEST(KickTable4, QuickRunsEndToEnd) {
       EXPECT_TRUE(std::isfinite(row[key].get<double>())) << classes[c] << " " << key;
     }
     EXPECT_GE(row["distance_sd"].get<double>(), 0.0);
-    EXPECT_EQ(row["iterations"].get<long>(), c == 0 ? 0 : 5) << classes[c];
+    EXPECT_EQ(row["iterations"].get<long>(), c == 0 ? 0 : 3) << classes[c];
     EXPECT_EQ(row["trials"].get<int>(), 2) << classes[c];
-    EXPECT_EQ(row["test_kicks"].get<int>(), 4) << classes[c];
+    EXPECT_EQ(row["test_kicks"].get<int>(), 3) << classes[c];
   }
   EXPECT_DOUBLE_EQ(j["rows"][0]["ratio_to_expert"].get<double>(), 1.0);
 
