@@ -59,15 +59,16 @@ TEST(ParamKick, PhasesTakeTableOneTimes) {
   EXPECT_NEAR(kick.duration(), 2.04, 1e-12);
 }
 
-// Reachable positions: the toe tip at the parameters' offsets from the support sole and the torso pitch.
+// Reachable positions: the toe tip at the parameters' offsets from the support foot's ankle and the torso
+// pitch.
 TEST(ParamKick, GeneratorMeetsReachablePositions) {
   const robot::RobotModel model = robot::load_nao(0);
   Parameters params = load_agent_parameters(0);
   params.overlay_text(
       "[param_kick]\n"
-      "xToe0 = -0.06\nzToe0 = 0.06\nangT0 = -8.0\nangFS0 = 15.0\n"
-      "xToe = 0.06\nzToe = 0.05\nangT1 = -4.0\nangFS1 = 0.0\n"
-      "xToe2 = 0.10\nzToe2 = 0.08\nangT2 = 0.0\nangFS2 = -10.0\n",
+      "xToe0 = -0.03\nzToe0 = 0.01\nangT0 = -8.0\nangFS0 = 15.0\n"
+      "xToe = 0.09\nzToe = 0.0\nangT1 = -4.0\nangFS1 = 0.0\n"
+      "xToe2 = 0.13\nzToe2 = 0.03\nangT2 = 0.0\nangFS2 = -10.0\n",
       "reachable");
   const ParamKickParams p = ParamKickParams::from(params);
   for (const robot::LegSide leg : {robot::LegSide::Right, robot::LegSide::Left}) {

@@ -145,7 +145,8 @@ Eigen::Isometry3d ParamKick::within_reach(robot::LegSide side, Eigen::Isometry3d
 }
 
 ParamKick::Leg ParamKick::solve_leg(robot::LegSide side, const Eigen::Isometry3d& torso,
-                                    const Eigen::Isometry3d& sole, const double* yaw_pitch) const {
+                                    const Eigen::Isometry3d& sole, const double* yaw_pitch,
+                                    bool yaw_pitch_fallback) const {
   bool pulled = false;
   const Eigen::Vector3d back = torso.rotation().transpose() * -Eigen::Vector3d::UnitY();
   const Eigen::Isometry3d foot = within_reach(side, torso.inverse() * sole * Eigen::Translation3d(-sole_offset(side)),
@@ -155,7 +156,7 @@ ParamKick::Leg ParamKick::solve_leg(robot::LegSide side, const Eigen::Isometry3d
   // the foot's turn about its normal left free (a Newton search of full solves: only then).
   (void)yaw_pitch;
   robot::LegIkResult r = robot::solve_leg_ik(model_, side, foot);
-  if (!r.reachable) {
+  if (!r.reachable && yaw_pitch_fallback) {
     const robot::JointSpec& j = model_.joints[robot::leg_joints(model_, side)[0]];
     const double limited = std::clamp(r.angles[0], j.min_angle, j.max_angle);
     robot::LegIkResult fixed = robot::solve_leg_ik_with_yaw_pitch(model_, side, foot, limited);
@@ -193,7 +194,7 @@ ParamKick::Solution ParamKick::solve(const KickFrame& f) const {
       const Eigen::Matrix3d r = f.torso.rotation() * Eigen::AngleAxisd(d, Eigen::Vector3d::UnitX()).toRotationMatrix();
       return pose(r, hip - r * hip_local);
     };
-    const double d = nearest_feasible([&](double x) { return solve_leg(support_, turned(x), f.support_sole, nullptr).reachable; });
+    const double d = nearest_feasible([&](double x) { return solve_leg(support_, turned(x), f.support_sole, nullptr, false).reachable; });
     if (d != 0.0) {
       out.torso = turned(d);
       const std::string why = out.support.why;
@@ -212,7 +213,7 @@ ParamKick::Solution ParamKick::solve(const KickFrame& f) const {
       const Eigen::Matrix3d r = Eigen::AngleAxisd(d, Eigen::Vector3d::UnitX()).toRotationMatrix() * f.kick_sole.rotation();
       return pose(r, toe - r * toe_local);
     };
-    const double d = nearest_feasible([&](double x) { return solve_leg(kicking_, out.torso, turned(x), &yaw_pitch).reachable; });
+    const double d = nearest_feasible([&](double x) { return solve_leg(kicking_, out.torso, turned(x), &yaw_pitch, false).reachable; });
     if (d != 0.0) {
       const std::string why = out.kick.why;
       out.kick = solve_leg(kicking_, out.torso, turned(d), &yaw_pitch);
@@ -254,11 +255,15 @@ void ParamKick::balance(KickFrame& f, const Eigen::Vector2d& target) const {
   }
 }
 
+Eigen::Vector3d ParamKick::support_reference(const KickFrame& f) const {
+  const std::size_t i = side_index(support_);
+  return f.support_sole * (ankle_in_foot_[i] - sole_offset(support_));
+}
+
 KickFrame ParamKick::kicking_position(const KickPosition& p, const KickFrame& base) const {
   KickFrame f = base;
   const double kick_side = kicking_ == robot::LegSide::Right ? 1.0 : -1.0;
-  const Eigen::Vector3d support = f.support_sole.translation();
-  const Eigen::Vector3d toe = support + Eigen::Vector3d(kick_side * params_.swing_lateral, p.x_toe, p.z_toe);
+  const Eigen::Vector3d toe = support_reference(f) + Eigen::Vector3d(kick_side * params_.swing_lateral, p.x_toe, p.z_toe);
   const Eigen::Matrix3d r = sole_rotation(p.sole_pitch);
   f.kick_sole = pose(r, toe - r * (toe_offset(kicking_) - sole_offset(kicking_)));
   // The torso turns about the support hip: keep that hip where it was.
@@ -318,9 +323,8 @@ void ParamKick::start(robot::LegSide kicking, std::span<const double> angles) {
   // K4 raise: the support leg extended (hips up), the kicking foot lifted.
   k = place(k, bent, params_.raised_hip);
   {
-    const Eigen::Vector3d toe = k.support_sole.translation() +
-                                Eigen::Vector3d(kick_side * params_.swing_lateral, params_.lift_x_toe,
-                                                params_.lift_z_toe);
+    const Eigen::Vector3d toe = support_reference(k) + Eigen::Vector3d(kick_side * params_.swing_lateral,
+                                                                       params_.lift_x_toe, params_.lift_z_toe);
     const Eigen::Matrix3d r = sole_rotation(params_.lift_sole_pitch);
     k.kick_sole = pose(r, toe - r * (toe_offset(kicking_) - sole_offset(kicking_)));
   }
@@ -421,8 +425,9 @@ Eigen::Vector3d ParamKick::reached_toe(double t) const {
 
 Eigen::Vector3d ParamKick::reached_toe_from_support(double t) const {
   const Solution sol = solve(frame(t));
+  // The support foot's reference point (its ankle) with the sole's axes.
   const Eigen::Isometry3d support = robot::leg_foot_pose(model_, support_, sol.support.angles) *
-                                    Eigen::Translation3d(sole_offset(support_));
+                                    Eigen::Translation3d(ankle_in_foot_[side_index(support_)]);
   const Eigen::Vector3d toe = robot::leg_foot_pose(model_, kicking_, sol.kick.angles) * toe_offset(kicking_);
   return support.inverse() * toe;
 }

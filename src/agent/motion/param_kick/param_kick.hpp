@@ -12,14 +12,17 @@
 //   xToe0 zToe0 angT0 angFS0   backward position (end of "put the kicking foot backward")
 //   xToe  zToe  angT1 angFS1   position at strike (end of the first sweep, 0.11 s; the middle of the sweep)
 //   xToe2 zToe2 angT2 angFS2   forward position (end of the second sweep)
-//   xToe*: the kicking toe tip ahead (+y of S) of the support sole centre, m;
-//   zToe*: the kicking toe tip above the support sole (the ground), m;
+//   xToe*: the kicking toe tip ahead (+y of S) of the support foot's ankle (its pitch anchor), m;
+//   zToe*: the kicking toe tip above the support foot's ankle (0.05 m above the ground), m. The ankle, not
+//          the sole, is the reference: L3M's leg IK works on ankle positions, and only so does Table II's
+//          strike (7 mm) put the toe at the ball's height (its centre is 0.042 m up) rather than dragging it
+//          along the ground, and Fig. 3's optimum near (0.2, 0.01) sit on the ball;
 //   angT*: the torso's pitch from vertical in the sagittal plane, degrees, negative = leaning forward (the
 //          backward position's -50 "rocks the trunk forward", the forward position's +45 rocks it back); the
 //          torso turns about the support hip (the hips stay where the balance put them);
 //   angFS*: the kicking sole's pitch from the ground, degrees, positive = toe down (73 at the backward
 //          position: the foot nearly vertical behind, heel up; -65 forward: toe up after the follow-through).
-// The kicking toe's sideways place is fixed (param_kick.swing.lateral_m from the support sole centre).
+// The kicking toe's sideways place is fixed (param_kick.swing.lateral_m from the support ankle).
 // Toe point and foot rotation are interpolated linearly between positions, the torso pitch too.
 //
 // Reach: a foot target farther than the leg's stretch (hip pitch anchor to ankle pitch anchor, less
@@ -31,7 +34,7 @@
 // lie beyond the kicking leg's reach from where the balance puts the hips, and the forward torso pitch +45
 // beyond the support hip pitch's -25 deg stop; the IK then returns the nearest clamped solution (the leg
 // stretched toward the target), reported by reachable()/unreachable_phases(). The sweep still passes
-// through the ball's place; the toe simply does not get as far as asked.
+// through the ball's place (the kick-distance task puts the ball where the expert's toe really sweeps).
 //
 // Phases (Table I; param_kick.phase.*): sway hips over the kicking foot 0.22 s; lift, swing, put down the
 // support foot 0.30 s (it lands step.forward_m ahead, stance.ankle_spacing_m beside the kicking foot); tilt
@@ -58,7 +61,7 @@ namespace kicklab::agent {
 
 // One of the three leg positions, SI (m, rad).
 struct KickPosition {
-  double x_toe = 0.0, z_toe = 0.0;  // the kicking toe tip relative to the support sole centre (S)
+  double x_toe = 0.0, z_toe = 0.0;  // the kicking toe tip relative to the support foot's ankle (S axes)
   double torso_pitch = 0.0;         // rad from vertical, negative = forward
   double sole_pitch = 0.0;          // rad from the ground, positive = toe down
 };
@@ -136,7 +139,7 @@ class ParamKick {
   // (forward kinematics of the solution; the ball's spot follows from it).
   Eigen::Vector3d strike_toe() const;
   Eigen::Vector3d reached_toe(double t) const;
-  // The kicking toe tip relative to the support sole (S axes = G axes) by FK of the IK solution at t, and the
+  // The kicking toe tip relative to the support ankle (S axes = G axes) by FK of the IK solution at t, and the
   // torso pitch (rad, negative = forward) the solution gives relative to the support sole.
   Eigen::Vector3d reached_toe_from_support(double t) const;
   double reached_torso_pitch(double t) const;
@@ -158,8 +161,10 @@ class ParamKick {
     Eigen::Isometry3d torso;  // the frame's, or with its pitch moved to what the support leg can do
   };
   // One leg's IK for a sole pose in G seen from `torso` (G); `yaw_pitch` fixes the hip yaw-pitch joint.
+  // `yaw_pitch_fallback`: when the free solution breaks a limit, try again with the yaw-pitch at its limit
+  // (a Newton search: costly, so not for the probes of nearest_feasible).
   Leg solve_leg(robot::LegSide side, const Eigen::Isometry3d& torso, const Eigen::Isometry3d& sole,
-                const double* yaw_pitch) const;
+                const double* yaw_pitch, bool yaw_pitch_fallback = true) const;
   // Leg angles for a frame. When a leg's joint limits cannot meet it, the nearest torso pitch (support leg)
   // and then the nearest kicking sole pitch about its toe tip (kicking leg) that they can meet are taken.
   Solution solve(const KickFrame& f) const;
@@ -170,6 +175,8 @@ class ParamKick {
   Eigen::Vector3d com(const KickFrame& f) const;  // centre of mass in G of the frame's posture
   void balance(KickFrame& f, const Eigen::Vector2d& target) const;
   KickFrame kicking_position(const KickPosition& p, const KickFrame& base) const;
+  // The point the toe offsets are measured from: the support foot's ankle pitch anchor (in G).
+  Eigen::Vector3d support_reference(const KickFrame& f) const;
 
   const robot::RobotModel& model_;
   ParamKickParams params_;
