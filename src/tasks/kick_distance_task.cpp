@@ -28,6 +28,7 @@ constexpr double kCycle = 0.02;  // s, rcssserver3d's step
 // The trainer's move turns the torso to an absolute yaw whose 0 faces +y (rcssserver3d.md 7).
 constexpr double kMoveYawOfPlusX = -90.0;
 constexpr int kMaxSceneCycles = 50;  // cycles for the server to build the robot and confirm its number
+constexpr std::uint64_t kCalibrationSeed = 1;  // the expert's kick without a ball that places the ball
 
 double number(const toml::table& t, const std::string& key, const std::string& origin) {
   const toml::node* n = t.get(key);
@@ -123,8 +124,8 @@ KickDistanceTask::KickDistanceTask(KickDistanceSettings settings, std::vector<st
                           "angT1 angFS1 xToe2 zToe2 angT2 angFS2)");
     }
   }
-  // The agent's parameters with the layer of the initial-free space: fails now for a bad data folder.
-  agent::load_agent_parameters(settings_.robot_type, {}, data_dir_);
+  // The agent's parameters (fails now for a bad data folder); their kick is the expert's (Table II).
+  expert_kick_ = agent::ParamKickParams::from(agent::load_agent_parameters(settings_.robot_type, {}, data_dir_));
 }
 
 std::string KickDistanceTask::parameter_layer(const std::vector<double>& x) const {
@@ -138,6 +139,47 @@ std::string KickDistanceTask::parameter_layer(const std::vector<double>& x) cons
 }
 
 KickDistanceResult KickDistanceTask::run(const std::vector<double>& x, std::uint64_t seed) {
+  const std::string layer = parameter_layer(x);
+  return simulate(layer, seed, &ball_spot(), trace_);
+}
+
+const Eigen::Vector3d& KickDistanceTask::ball_spot() {
+  if (ball_spot_) return *ball_spot_;
+  // The expert's kick without a ball (it is put out of the way): the toe's path through the sweep.
+  std::vector<KickTraceSample> path;
+  simulate("", kCalibrationSeed, nullptr, &path);
+  const KickDistanceSettings& s = settings_;
+  const double lowest = ball_radius_ * 0.25, highest = 2.0 * ball_radius_;
+  double best_speed = -1.0;
+  Eigen::Vector3d spot = Eigen::Vector3d::Zero();
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const KickTraceSample& a = path[i - 1];
+    const KickTraceSample& b = path[i];
+    if (b.t < backward_end_ || b.t > expert_kick_.duration() + 0.2) continue;
+    const Eigen::Vector2d v = (b.toe - a.toe).head<2>() / kCycle;
+    // Not where the ball would lie on the kicking foot at the start (its toe then is path.front()).
+    if (b.toe.y() < path.front().toe.y() + ball_radius_) continue;
+    if (b.toe.z() < lowest || b.toe.z() > highest || v.y() <= 0.0) continue;
+    if (v.norm() > best_speed) {
+      best_speed = v.norm();
+      // The ball's back at the toe, its centre along the toe's horizontal motion by the half-chord at the
+      // toe's height, plus the gap.
+      const double below = std::clamp(ball_radius_ - b.toe.z(), 0.0, ball_radius_);
+      const double chord = std::sqrt(ball_radius_ * ball_radius_ - below * below);
+      const Eigen::Vector2d c = b.toe.head<2>() + (chord + s.ball_gap_m) * v.normalized();
+      spot = Eigen::Vector3d(c.x(), c.y(), 0.0);
+    }
+  }
+  if (best_speed < 0.0) {
+    throw opt::OptError("kick-distance: the expert kick's toe never sweeps forward at the ball's height; "
+                        "no place for the ball");
+  }
+  ball_spot_ = spot;
+  return *ball_spot_;
+}
+
+KickDistanceResult KickDistanceTask::simulate(const std::string& layer, std::uint64_t seed,
+                                              const Eigen::Vector3d* spot_g_in, std::vector<KickTraceSample>* trace) {
   const KickDistanceSettings& s = settings_;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -150,7 +192,7 @@ KickDistanceResult KickDistanceTask::run(const std::vector<double>& x, std::uint
   if (s.fast_physics) options.physics = sim::PhysicsMode::Fast;
   server::Simulation sim(options);
   agent::AgentConfig config = trial_agent_config("kick", s.robot_type, data_dir_, seed);
-  config.param_overlay = parameter_layer(x);
+  config.param_overlay = layer;
   auto owned = std::make_unique<match::AgentPlayer>(config);
   agent::Agent& agent = owned->agent();
   auto behaviour = std::make_unique<KickOnce>(s.kick_leg);
@@ -173,14 +215,15 @@ KickDistanceResult KickDistanceTask::run(const std::vector<double>& x, std::uint
   const long settle = std::lround(s.settle_time_s / kCycle);
   for (long i = 0; i < settle; ++i) sim.cycle();
 
-  // The kick's plan from the robot's angles now: where its toe strikes, in the kicking foot's ground frame G.
+  // The candidate's kick: its geometry (sole and toe points), its phase times and, for a trace, its plan.
   const robot::RobotModel& model = sim.world().model(robot);
   const agent::ParamKickParams kick_params = agent::ParamKickParams::from(agent.parameters());
-  agent::ParamKick plan(model, kick_params);
+  agent::ParamKick plan(model, kick_params);  // its geometry; planned (start) only for a trace
   std::vector<double> angles(model.joints.size());
   for (std::size_t j = 0; j < angles.size(); ++j) angles[j] = sim.world().joint_angle(robot, j);
   const robot::LegSide leg = *agent::param_kick_leg(s.kick_leg);
-  plan.start(leg, angles);
+  backward_end_ = plan.phase_end(agent::KickPhase::Backward);
+  // G: the kicking sole centre on the ground, facing the kicking foot's heading.
   const std::size_t foot = model.body_by_name(leg == robot::LegSide::Right ? "rfoot" : "lfoot");
   const Eigen::Isometry3d foot_pose = sim.world().body_pose(robot, foot);
   Eigen::Vector3d forward = foot_pose.rotation() * Eigen::Vector3d::UnitY();
@@ -190,14 +233,18 @@ KickDistanceResult KickDistanceTask::run(const std::vector<double>& x, std::uint
   Eigen::Vector3d g_origin = foot_pose * plan.sole_offset(leg);
   g_origin.z() = 0.0;
   const auto to_world = [&](const Eigen::Vector3d& p) { return g_origin + p.x() * right + p.y() * forward; };
+  const auto to_g = [&](const Eigen::Vector3d& w) {
+    const Eigen::Vector3d d = w - g_origin;
+    return Eigen::Vector3d(d.dot(right), d.dot(forward), d.z());
+  };
 
-  // The ball touching the reached strike toe's front: its centre ahead by the sphere's horizontal half-chord
-  // at the toe's height.
+  // The ball's spot is fixed, as the paper's robot is placed by the ball whatever its kick: where the
+  // expert's toe sweeps fastest at the ball's height (ball_spot()), plus the seeded offset. A candidate's
+  // strike (C2's xToe, zToe) may miss it. Without a spot (the calibration) the ball lies out of the way.
   const double radius = sim.spec().ball.radius;
-  const Eigen::Vector3d toe = plan.reached_toe(plan.phase_end(agent::KickPhase::Strike));
-  const double below = std::clamp(radius - toe.z(), 0.0, radius);
-  const double chord = std::sqrt(radius * radius - below * below);
-  const Eigen::Vector3d spot_g(toe.x() + ball_dx, toe.y() + chord + s.ball_gap_m + ball_dy, 0.0);
+  ball_radius_ = radius;
+  const Eigen::Vector3d spot_g = spot_g_in != nullptr ? Eigen::Vector3d(spot_g_in->x() + ball_dx, spot_g_in->y() + ball_dy, 0.0)
+                                                      : Eigen::Vector3d(-1.0, -1.0, 0.0);
   const Eigen::Vector3d spot = to_world(spot_g);
   sim.receive_trainer(fmt::format("(ball (pos {} {} {})(vel 0 0 0))", spot.x(), spot.y(), radius));
 
@@ -210,6 +257,12 @@ KickDistanceResult KickDistanceTask::run(const std::vector<double>& x, std::uint
   const Eigen::Vector2d along = heading.head<2>();
   const Eigen::Vector2d left(-along.y(), along.x());
 
+  const std::size_t support_foot = model.body_by_name(leg == robot::LegSide::Right ? "lfoot" : "rfoot");
+  std::optional<agent::ParamKick> candidate_plan;
+  if (trace != nullptr) {
+    candidate_plan.emplace(model, kick_params);
+    candidate_plan->start(leg, angles);
+  }
   kick_once.go();
   KickDistanceResult result;
   const double kick_start = sim.server_time();
@@ -226,6 +279,17 @@ KickDistanceResult KickDistanceTask::run(const std::vector<double>& x, std::uint
     const double moved = (ball - ball_start).head<2>().norm();
     if (moved > s.leave_distance_m) left_foot = true;
     if (moved > 0.0 && sim.world().ball_velocity().norm() > s.stop_speed_mps) result.touched = true;
+    if (robot_present && trace != nullptr) {
+      const Eigen::Vector3d toe_w = sim.world().body_pose(robot, foot) * plan.toe_offset(leg);
+      const double t = sim.server_time() - kick_start;
+      const auto yaw_in_g = [&](const Eigen::Isometry3d& body) {
+        const Eigen::Vector3d f = body.rotation() * Eigen::Vector3d::UnitY();
+        return std::atan2(-f.dot(right), f.dot(forward));  // counter-clockwise from G's +y
+      };
+      trace->push_back({t, to_g(toe_w), to_g(ball), sim.world().torso_pose(robot).translation().z(),
+                         candidate_plan->reached_toe(std::clamp(t, 0.0, duration)),
+                         yaw_in_g(sim.world().torso_pose(robot)), yaw_in_g(sim.world().body_pose(robot, support_foot))});
+    }
     if (robot_present) {
       const bool fallen = sim.world().torso_pose(robot).translation().z() < s.fall_height_m;
       if (fallen && !left_foot) {

@@ -1,8 +1,9 @@
 // The kick-distance task on the embedded simulator: each class of the task file changes only its
 // parameters; the three data files of Table II agree; bad settings are OptErrors naming the file; a trial is
-// deterministic for its seed; the expert kick's trials (fall rate, distance, wall time per trial printed).
+// deterministic for its seed; the expert kick strikes without falling; the ball lies in the expert's sweep.
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -124,10 +125,7 @@ TEST(KickDistanceTask, TrialIsDeterministicForItsSeed) {
   EXPECT_NEAR(a.kick_s, 2.04, 0.02 + 1e-9);
 }
 
-// The expert's kicks: printed (fall rate, distance, wall time per trial). The issue's acceptance (no fall
-// before the ball leaves in >= 75% and the ball sent forward) is NOT met yet on kicklab's simulator: the
-// sweep lags its targets and the toe drags on the ground about 0.2 m short of the ball (see the report), so
-// that check is the DISABLED_ test below.
+// The expert's kicks: printed (fall rate, distance, wall time per trial) for the report.
 TEST(KickDistanceTask, ExpertKickTrials) {
   const opt::TaskFile file = opt::load_task_file(task_path());
   auto task = make_kick_distance_task(file);
@@ -151,7 +149,9 @@ TEST(KickDistanceTask, ExpertKickTrials) {
               ok, kTrials, touched, sum / kTrials, wall / kTrials);
 }
 
-TEST(KickDistanceTask, DISABLED_ExpertKickStrikesWithoutFallingBeforeTheBallLeaves) {
+// Issue 8's acceptance: the expert kick (Table II) runs without a fall before the ball leaves in at least
+// 75% of trials and sends the ball forward (measured: 10/10, about 4.3 m along, 4.5 m away).
+TEST(KickDistanceTask, ExpertKickStrikesWithoutFallingBeforeTheBallLeaves) {
   const opt::TaskFile file = opt::load_task_file(task_path());
   auto task = make_kick_distance_task(file);
   const std::vector<double> x = initial(file);
@@ -166,7 +166,38 @@ TEST(KickDistanceTask, DISABLED_ExpertKickStrikesWithoutFallingBeforeTheBallLeav
     }
   }
   EXPECT_GE(ok, 8);
-  EXPECT_GT(ok > 0 ? sum / ok : 0.0, 2.0);
+  EXPECT_GT(ok > 0 ? sum / ok : 0.0, 3.0);
+}
+
+// The ball lies where the expert's toe sweeps forward fastest at the ball's height: ahead of the kicking
+// foot, and in a traced kick the toe reaches it moving fast and leaves it rolling fast.
+TEST(KickDistanceTask, BallLiesWhereTheExpertToeSweeps) {
+  const opt::TaskFile file = opt::load_task_file(task_path());
+  auto task = make_kick_distance_task(file);
+  const Eigen::Vector3d spot = task->ball_spot();
+  EXPECT_GT(spot.y(), 0.12);  // beyond the kicking foot's toe at the start (0.08) by more than the radius
+  EXPECT_LT(spot.y(), 0.45);
+  EXPECT_LT(std::abs(spot.x()), 0.2);
+  EXPECT_EQ(task->ball_spot(), spot);  // simulated once, then kept
+
+  std::vector<KickTraceSample> trace;
+  task->set_trace(&trace);
+  const KickDistanceResult r = task->run(initial(file), 3);
+  ASSERT_GT(trace.size(), 10u);
+  const Eigen::Vector3d ball0 = trace.front().ball;
+  EXPECT_LT((ball0 - spot).head<2>().norm(), 0.01);  // the seeded offset is <= 5 mm each way
+  // The first cycle the ball has moved: the toe is at it, both moving forward fast.
+  std::size_t hit = 0;
+  for (std::size_t i = 1; i < trace.size() && hit == 0; ++i) {
+    if ((trace[i].ball - ball0).head<2>().norm() > 0.01) hit = i;
+  }
+  ASSERT_GT(hit, 1u);
+  const double toe_speed = (trace[hit].toe - trace[hit - 1].toe).head<2>().norm() / 0.02;
+  EXPECT_LT((trace[hit - 1].toe - ball0).head<2>().norm(), 0.1);
+  EXPECT_GT(toe_speed, 1.5);
+  EXPECT_GT(trace[hit].t, 1.8);  // in the sweep (the backward position ends at 1.82 s)
+  EXPECT_FALSE(r.fell);
+  EXPECT_GT(r.distance, 3.0);
 }
 
 }  // namespace
