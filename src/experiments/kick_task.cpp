@@ -75,11 +75,7 @@ bool write_all(int fd, const void* data, std::size_t size) {
 }  // namespace
 
 std::shared_ptr<tasks::KickDistanceTask> make_kick_task(const opt::TaskFile& file) {
-#ifdef KICKLAB_HAVE_KICK_DISTANCE_TASK
   return tasks::make_kick_distance_task(file);
-#else
-  throw opt::OptError(file.path.string() + ": the kick-distance task is not built into this kicklab yet");
-#endif
 }
 
 std::vector<MeasuredKick> run_kicks(const KickFunction& kick, const std::vector<KickJob>& jobs, int workers,

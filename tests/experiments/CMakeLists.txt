@@ -2,7 +2,4 @@ kicklab_test(experiments DEPS kicklab_experiments kicklab_tasks nlohmann_json::n
 # kick_table4_cli_test.cpp runs `kicklab experiment kick-table4 --quick --json` and `kicklab bench kick`.
 if(TARGET test_experiments)
   add_dependencies(test_experiments kicklab)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/src/tasks/kick_distance_task.cpp)
-    target_compile_definitions(test_experiments PRIVATE KICKLAB_HAVE_KICK_DISTANCE_TASK=1)
-  endif()
 endif()

@@ -27,14 +27,7 @@ nlohmann::json read_json(const fs::path& file) {
   return nlohmann::json::parse(in);
 }
 
-#ifndef KICKLAB_HAVE_KICK_DISTANCE_TASK
-#define SKIP_WITHOUT_KICK_TASK() GTEST_SKIP() << "the kick-distance task is not built yet"
-#else
-#define SKIP_WITHOUT_KICK_TASK() (void)0
-#endif
-
 TEST(KickTable4, QuickRunsEndToEnd) {
-  SKIP_WITHOUT_KICK_TASK();
   const fs::path out = kicklab::testing::unique_temp_path("kick-table4");
   fs::remove_all(out);
   const auto r = kicklab::testing::run_command(kicklab() + " experiment kick-table4 --quick --iterations 3 --jobs 2 "
@@ -60,6 +53,10 @@ TEST(KickTable4, QuickRunsEndToEnd) {
     EXPECT_EQ(row["test_kicks"].get<int>(), 3) << classes[c];
   }
   EXPECT_DOUBLE_EQ(j["rows"][0]["ratio_to_expert"].get<double>(), 1.0);
+  // The expert kick strikes (measured 4.5 m); a few iterations cannot make a class worse than its start by
+  // much, as the evolution keeps the expert until a candidate beats it.
+  EXPECT_GT(j["rows"][0]["distance_mean"].get<double>(), 3.0);
+  for (std::size_t c = 1; c < 4; ++c) EXPECT_GT(j["rows"][c]["ratio_to_expert"].get<double>(), 0.8) << classes[c];
 
   for (const char* file : {"table4.csv", "kicks.csv", "results.json", "fig6_ball_positions.png"}) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
@@ -87,7 +84,6 @@ TEST(KickTable4, QuickRunsEndToEnd) {
 }
 
 TEST(BenchKick, QuickJsonHasTheReportedFigures) {
-  SKIP_WITHOUT_KICK_TASK();
   const auto r = kicklab::testing::run_command(kicklab() + " bench kick --quick --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -96,6 +92,7 @@ TEST(BenchKick, QuickJsonHasTheReportedFigures) {
     ASSERT_TRUE(j.contains(key) && j[key].is_number()) << key << ": " << r.out;
     EXPECT_GT(j[key].get<double>(), 0.0) << key;
   }
+  EXPECT_GT(j["expert_distance_mean"].get<double>(), 3.0);
 }
 
 TEST(KickTable4, BadFlagsExitWithTwo) {
