@@ -198,7 +198,7 @@ std::string KickApproachTask::overlay(const std::vector<double>& x) const {
   }
   // Dotted keys at the root of a TOML text are the flattened names the agent's parameters use.
   std::string text;
-  for (std::size_t i = 0; i < x.size(); ++i) text += fmt::format("{} = {:.17g}\n", parameters_[i], x[i]);
+  text += parameter_lines(parameters_, x);
   return text;
 }
 
@@ -323,9 +323,7 @@ opt::TrialOutcome KickApproachTask::trial(const std::vector<double>& x, std::uin
 
 std::string KickApproachTask::format_params(const opt::SearchSpace& space, const std::vector<double>& x) const {
   std::string text = "# kick-approach: the best kick found (agent parameters, for --params)\n";
-  for (std::size_t i = 0; i < space.size() && i < x.size(); ++i) {
-    text += fmt::format("{} = {:.17g}\n", space[i].name, x[i]);
-  }
+  text += parameter_lines(space.names(), x);
   return text;
 }
 

@@ -134,7 +134,7 @@ std::string KickDistanceTask::parameter_layer(const std::vector<double>& x) cons
         fmt::format("kick-distance: {} parameters for a space of {}", x.size(), parameters_.size()));
   }
   std::string text = "[param_kick]\n";
-  for (std::size_t i = 0; i < x.size(); ++i) text += fmt::format("{} = {:.17g}\n", parameters_[i], x[i]);
+  text += parameter_lines(parameters_, x);
   return text;
 }
 
@@ -333,9 +333,7 @@ opt::TrialOutcome KickDistanceTask::trial(const std::vector<double>& x, std::uin
 std::string KickDistanceTask::format_params(const opt::SearchSpace& space, const std::vector<double>& x) const {
   // The agent parameter layer (`kicklab agent --params`, AgentConfig::param_files) of the searched names.
   std::string text = "# kick-distance: the kick's parameters found (Table II/III names; m and degrees)\n[param_kick]\n";
-  for (std::size_t i = 0; i < space.size() && i < x.size(); ++i) {
-    text += fmt::format("{} = {:.17g}\n", space[i].name, x[i]);
-  }
+  text += parameter_lines(space.names(), x);
   return text;
 }
 

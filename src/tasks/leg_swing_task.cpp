@@ -225,9 +225,7 @@ opt::TrialOutcome LegSwingTask::trial(const std::vector<double>& x, std::uint64_
 std::string LegSwingTask::format_params(const opt::SearchSpace& space, const std::vector<double>& x) const {
   // A parameter layer for the swing skill: the [leg_swing] table it reads its $leg_swing.<name> from.
   std::string text = "# leg-swing: the best swing found (degrees)\n[leg_swing]\n";
-  for (std::size_t i = 0; i < space.size() && i < x.size(); ++i) {
-    text += fmt::format("{} = {:.17g}\n", space[i].name, x[i]);
-  }
+  text += parameter_lines(space.names(), x);
   return text;
 }
 

@@ -1,6 +1,9 @@
 // The optimization tasks by name (opt_task.hpp). A new task adds one line to the table.
 #include "tasks/opt_task.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <functional>
 #include <map>
 
@@ -24,6 +27,12 @@ const std::map<std::string, TaskMaker>& registry() {
 }
 
 }  // namespace
+
+std::string parameter_lines(const std::vector<std::string>& names, const std::vector<double>& x) {
+  std::string text;
+  for (std::size_t i = 0; i < std::min(names.size(), x.size()); ++i) text += fmt::format("{} = {:.17g}\n", names[i], x[i]);
+  return text;
+}
 
 std::vector<std::string> optimization_task_names() {
   std::vector<std::string> names;

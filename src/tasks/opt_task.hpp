@@ -25,6 +25,10 @@ class OptimizationTask {
   virtual std::string format_params(const opt::SearchSpace& space, const std::vector<double>& x) const = 0;
 };
 
+// "name = value" lines at full precision for names[i] = x[i] (as many as the shorter has): the body of the
+// parameter layer a task hands its agent and writes to best.params.
+std::string parameter_lines(const std::vector<std::string>& names, const std::vector<double>& x);
+
 // The registered task names (`kicklab optimize --list`).
 std::vector<std::string> optimization_task_names();
 // The task a task file names, set up from its [settings] (OptError naming the file for an unknown task
