@@ -250,11 +250,11 @@ TEST_F(SkillLanguage, ErrorsNameFileLineColumnAndToken) {
   EXPECT_EQ(error_of(head + "  setfoot LEG_LEFT 0 0 0 0 0 end\n" + tail),
             "t.skl:3:30: expected a number, a $parameter or '(' but found 'end'");
   EXPECT_EQ(error_of(head + "  stabilize LEG_LEFT 0 0\n" + tail),
-            "t.skl:3:3: unsupported macro 'stabilize' (settar, inctar, setscale, reset, setfoot, wait)");
+            "t.skl:3:3: unsupported macro 'stabilize' (settar, inctar, setscale, reset, setfoot, STARTCURVE, wait)");
   EXPECT_EQ(
       error_of(head + "  move lle3 1 end\n" + tail),
-      "t.skl:3:3: expected a macro (settar, inctar, setscale, reset, setfoot, wait) or ENDSTATE but found "
-      "'move'");
+      "t.skl:3:3: expected a macro (settar, inctar, setscale, reset, setfoot, STARTCURVE, wait) or ENDSTATE but "
+      "found 'move'");
   EXPECT_EQ(error_of(head + "  wait 1 end\nENDSTATE\n"),
             "t.skl:5:1: expected STARTSTATE or ENDSKILL in skill 's' but found the end of the file");
   EXPECT_EQ(error_of("STARTSTATE\n"),
