@@ -78,7 +78,7 @@ struct Agent::Impl {
         skills(load_skills(model, params, c.data_dir)),
         world(model, params, field, c.team, c.seed),
         behavior(load_default_kickoff_formation(c.data_dir), params, skills, c.unum),
-        motion(model, params, skills, walk::load_walk_sets(c.robot_type, c.data_dir, c.walk_files)) {}
+        motion(model, params, skills, walk::load_walk_sets(c.robot_type, c.data_dir, c.walk_files, c.walk_set_layers)) {}
 
   Parameters params;
   robot::RobotModel model;

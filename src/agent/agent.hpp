@@ -10,6 +10,7 @@
 // play mode allows, (say ...) and (syn). The module order is checked at construction (core/module.hpp).
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -35,6 +36,8 @@ struct AgentConfig {
   std::string param_overlay;
   // Walk parameter layers applied last to every walk set (motion/walk/walk_sets.hpp), e.g. an optimizer's.
   std::vector<std::filesystem::path> walk_files;
+  // TOML text layered last on one walk set (set name -> text): an optimizer's candidate for the set it learns.
+  std::map<std::string, std::string> walk_set_layers;
   std::filesystem::path data_dir;                  // KICKLAB_DATA_DIR when empty
   std::uint64_t seed = 0;                          // the world model's random choices
   bool sync = true;                                // append (syn) to every reply (harmless in real time)

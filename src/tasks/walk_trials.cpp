@@ -85,6 +85,7 @@ WalkRunResult run_walk(const WalkRunConfig& config) {
   server::Simulation sim(options);
   agent::AgentConfig agent_config = trial_agent_config("walk", config.robot_type, config.data_dir, config.seed);
   agent_config.walk_files = config.walk_files;
+  agent_config.walk_set_layers = config.walk_set_layers;
   auto owned = std::make_unique<match::AgentPlayer>(agent_config);
   agent::Agent& agent = owned->agent();
   const server::AgentId id = sim.connect_inprocess(std::move(owned), "walk-run");

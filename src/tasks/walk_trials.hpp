@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -58,6 +59,7 @@ struct WalkRunConfig {
   // Makes the task behaviour (called once per run); ScriptedWalk for a list of segments.
   std::function<std::unique_ptr<agent::Behavior>()> task;
   std::vector<std::filesystem::path> walk_files;  // extra walk parameter layers (agent::AgentConfig)
+  std::map<std::string, std::string> walk_set_layers;  // set name -> TOML text on that set only
   std::filesystem::path data_dir;
 };
 

@@ -74,6 +74,32 @@ TEST(WalkSets, AnExtraLayerAppliesToEverySet) {
   for (const auto& [name, p] : sets) EXPECT_DOUBLE_EQ(p.walk_height, 0.190) << name;
 }
 
+// An optimizer's candidate for one set: layered last on that set only, checked like a file.
+TEST(WalkSets, ASetLayerChangesOnlyItsSet) {
+  const DataDir data;
+  const WalkSets plain = load_walk_sets(2, data.root);
+  const WalkSets sets = load_walk_sets(2, data.root, {}, {{"fast", "phase_length = 0.31\nstep_height = 41.0\n"}});
+  EXPECT_DOUBLE_EQ(sets.at("fast").phase_length, 0.31);  // beats the type's overlay of the set
+  EXPECT_DOUBLE_EQ(sets.at("fast").step_height, 0.041);
+  EXPECT_DOUBLE_EQ(sets.at("fast").max_step_size_x, 0.090);
+  EXPECT_DOUBLE_EQ(sets.at("initial").phase_length, plain.at("initial").phase_length);
+  EXPECT_DOUBLE_EQ(sets.at("initial").step_height, plain.at("initial").step_height);
+  try {
+    load_walk_sets(2, data.root, {}, {{"fast", "phase_lenght = 0.3\n"}});
+    FAIL() << "a typo'd key in a set layer was accepted";
+  } catch (const WalkParamsError& e) {
+    EXPECT_NE(std::string(e.what()).find("fast layer"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("phase_lenght"), std::string::npos) << e.what();
+  }
+  try {
+    load_walk_sets(2, data.root, {}, {{"sprnt", "phase_length = 0.3\n"}});
+    FAIL() << "a layer for a set that does not exist was accepted";
+  } catch (const WalkParamsError& e) {
+    EXPECT_NE(std::string(e.what()).find("sprnt"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_walk_sets(2, data.root, {}, {{"fast", "phase_length = = 1\n"}}), WalkParamsError);
+}
+
 TEST(WalkSets, ErrorsNameWhatIsWrong) {
   const DataDir data;
   try {

@@ -76,16 +76,17 @@ void validate_walk_params(const WalkParams& p, const std::string& origin) {
   }
 }
 
-WalkParams load_walk_params(const std::vector<std::filesystem::path>& files) {
+WalkParams load_walk_params(const std::vector<std::filesystem::path>& files) { return load_walk_params(files, {}); }
+
+WalkParams load_walk_params(const std::vector<std::filesystem::path>& files, const std::vector<WalkTextLayer>& texts) {
   if (files.empty()) throw WalkParamsError("load_walk_params: no parameter file given");
   std::array<std::optional<double>, kKeys.size()> values;
   std::string origin;
-  for (const auto& file : files) {
+  const auto layer = [&](const toml::table& table, const std::string& name) {
     if (!origin.empty()) origin += " + ";
-    origin += file.string();
+    origin += name;
     try {
-      const toml::table table = robot::parse_toml_file(file);
-      robot::TomlReader reader(table, file.string());
+      robot::TomlReader reader(table, name);
       for (std::size_t i = 0; i < kKeys.size(); ++i) {
         if (!reader.has(kKeys[i].name)) continue;
         double value = 0.0;
@@ -96,6 +97,25 @@ WalkParams load_walk_params(const std::vector<std::filesystem::path>& files) {
     } catch (const robot::TomlError& error) {
       throw WalkParamsError(error.what());
     }
+  };
+  for (const auto& file : files) {
+    toml::table table;
+    try {
+      table = robot::parse_toml_file(file);
+    } catch (const robot::TomlError& error) {
+      throw WalkParamsError(error.what());
+    }
+    layer(table, file.string());
+  }
+  for (const WalkTextLayer& text : texts) {
+    toml::table table;
+    try {
+      table = toml::parse(text.text, text.origin);
+    } catch (const toml::parse_error& e) {
+      throw WalkParamsError(text.origin + ":" + std::to_string(e.source().begin.line) + ": " +
+                            std::string(e.description()));
+    }
+    layer(table, text.origin);
   }
   WalkParams params;
   for (std::size_t i = 0; i < kKeys.size(); ++i) {

@@ -65,6 +65,14 @@ class WalkParamsError : public std::runtime_error {
 // file; unknown keys, non-numbers and pendulum-undefining values are WalkParamsErrors.
 WalkParams load_walk_params(const std::vector<std::filesystem::path>& files);
 
+// One more layer given as TOML text (an optimizer's candidate), named `origin` in errors.
+struct WalkTextLayer {
+  std::string origin;
+  std::string text;
+};
+// The files in order, then the text layers in order.
+WalkParams load_walk_params(const std::vector<std::filesystem::path>& files, const std::vector<WalkTextLayer>& texts);
+
 // data/params/walk/<name>.toml under KICKLAB_DATA_DIR.
 std::filesystem::path walk_params_file(const std::string& name);
 

@@ -36,7 +36,8 @@ std::vector<std::filesystem::path> walk_set_files(const std::string& set, int ro
 }
 
 WalkSets load_walk_sets(int robot_type, const std::filesystem::path& data_dir,
-                        const std::vector<std::filesystem::path>& extra) {
+                        const std::vector<std::filesystem::path>& extra,
+                        const std::map<std::string, std::string>& set_layers) {
   const std::filesystem::path dir = walk_params_dir(data_dir);
   if (!std::filesystem::is_directory(dir)) throw WalkParamsError(dir.string() + ": no walk parameter folder");
   std::vector<std::string> names;
@@ -46,11 +47,18 @@ WalkSets load_walk_sets(int robot_type, const std::filesystem::path& data_dir,
   if (std::find(names.begin(), names.end(), kBaseSet) == names.end()) {
     throw WalkParamsError(dir.string() + ": no " + kBaseSet + ".toml (the base every set is layered on)");
   }
+  for (const auto& [set, text] : set_layers) {
+    if (std::find(names.begin(), names.end(), set) == names.end()) {
+      throw WalkParamsError("a layer for walk set '" + set + "', which " + dir.string() + " does not have");
+    }
+  }
   WalkSets sets;
   for (const std::string& name : names) {
     std::vector<std::filesystem::path> files = walk_set_files(name, robot_type, data_dir);
     files.insert(files.end(), extra.begin(), extra.end());
-    sets.emplace(name, load_walk_params(files));
+    std::vector<WalkTextLayer> texts;
+    if (const auto it = set_layers.find(name); it != set_layers.end()) texts.push_back({name + " layer", it->second});
+    sets.emplace(name, load_walk_params(files, texts));
   }
   return sets;
 }

@@ -27,7 +27,10 @@ std::vector<std::filesystem::path> walk_set_files(const std::string& set, int ro
 
 // Every set in data/params/walk/*.toml for the type, each with `extra` layered last (an optimizer's or a
 // user's file: it then applies to every set). Throws WalkParamsError naming the file and key.
+// `set_layers`: TOML text layered last on one named set only (set name -> text; an optimizer's candidate
+// for the set it learns, named "<set> layer" in errors); a name that is not a set is a WalkParamsError.
 WalkSets load_walk_sets(int robot_type, const std::filesystem::path& data_dir = {},
-                        const std::vector<std::filesystem::path>& extra = {});
+                        const std::vector<std::filesystem::path>& extra = {},
+                        const std::map<std::string, std::string>& set_layers = {});
 
 }  // namespace kicklab::agent::walk
