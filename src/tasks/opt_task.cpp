@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 
+#include "tasks/go_to_target_task.hpp"
 #include "tasks/kick_approach_task.hpp"
 #include "tasks/kick_distance_task.hpp"
 #include "tasks/leg_swing_task.hpp"
@@ -19,6 +20,7 @@ using TaskMaker = std::function<std::unique_ptr<OptimizationTask>(const opt::Tas
 
 const std::map<std::string, TaskMaker>& registry() {
   static const std::map<std::string, TaskMaker> tasks = {
+      {"go-to-target", [](const opt::TaskFile& f) -> std::unique_ptr<OptimizationTask> { return make_go_to_target_task(f); }},
       {"kick-approach", make_kick_approach_task},
       {"kick-distance", [](const opt::TaskFile& f) -> std::unique_ptr<OptimizationTask> { return make_kick_distance_task(f); }},
       {"leg-swing", make_leg_swing_task},

@@ -1,0 +1,286 @@
+#include "tasks/go_to_target_task.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <set>
+
+#include "agent/behavior/go_to_target.hpp"
+#include "agent/motion/walk/walk_sets.hpp"
+#include "tasks/walk_course.hpp"
+
+namespace kicklab::tasks {
+
+namespace {
+
+constexpr int kMaxDraws = 50;  // attempts at a target inside the field region before clamping it
+
+const toml::node& setting(const toml::table& t, const std::string& key, const std::string& origin) {
+  const toml::node* n = t.get(key);
+  if (n == nullptr) throw opt::OptError(origin + ": [settings] misses '" + key + "'");
+  return *n;
+}
+
+std::string where(const toml::node& n, const std::string& origin) {
+  return origin + ":" + std::to_string(n.source().begin.line);
+}
+
+double number(const toml::table& t, const std::string& key, const std::string& origin) {
+  const toml::node& n = setting(t, key, origin);
+  const auto v = n.value<double>();
+  if (!v || !std::isfinite(*v)) throw opt::OptError(where(n, origin) + ": settings." + key + " must be a number");
+  return *v;
+}
+
+double at_least(const toml::table& t, const std::string& key, double min, const std::string& origin) {
+  const double v = number(t, key, origin);
+  if (v < min) throw opt::OptError(origin + ": settings." + key + " must be >= " + fmt::format("{}", min));
+  return v;
+}
+
+std::array<double, 2> range(const toml::table& t, const std::string& key, const std::string& origin) {
+  const toml::node& n = setting(t, key, origin);
+  const toml::array* a = n.as_array();
+  std::array<double, 2> r{};
+  if (a == nullptr || a->size() != 2 || !(*a)[0].value<double>() || !(*a)[1].value<double>()) {
+    throw opt::OptError(where(n, origin) + ": settings." + key + " must be [min, max]");
+  }
+  r = {*(*a)[0].value<double>(), *(*a)[1].value<double>()};
+  if (!(r[0] > 0.0) || r[1] < r[0]) {
+    throw opt::OptError(where(n, origin) + ": settings." + key + " must be [min, max] with 0 < min <= max");
+  }
+  return r;
+}
+
+// The training-only behaviour that walks the course: GoToTarget toward each leg's target, stand on a stop.
+class TargetCourse : public agent::Behavior {
+ public:
+  TargetCourse(const agent::Parameters& params, std::vector<std::string> sets, std::vector<CourseLeg> legs)
+      : go_(params, std::move(sets)), legs_(std::move(legs)) {}
+  std::string_view name() const override { return "TargetCourse"; }
+  bool is_ready(const agent::BehaviorInput&) const override { return true; }
+  bool execute(const agent::BehaviorInput& in, agent::BehaviorOutput& out) override {
+    while (leg_ + 1 < legs_.size() && time_ >= legs_[leg_].end) ++leg_;
+    const CourseLeg& leg = legs_[leg_];
+    if (leg.kind == CourseLeg::Kind::Stop) {
+      out.motion = agent::stop_request();
+    } else {
+      if (aimed_ != leg_) {
+        go_.set_target(leg.target);  // no final heading: walk and turn toward it at once
+        aimed_ = leg_;
+      }
+      go_.execute(in, out);
+    }
+    time_ += in.game.dt;
+    return false;
+  }
+
+ private:
+  agent::GoToTarget go_;
+  std::vector<CourseLeg> legs_;
+  std::size_t leg_ = 0;
+  std::size_t aimed_ = static_cast<std::size_t>(-1);
+  double time_ = 0.0;
+};
+
+// The track's sample at time t (the last one at or before it; the first for earlier times).
+std::size_t sample_at(const std::vector<WalkSample>& track, double t) {
+  const auto it = std::upper_bound(track.begin(), track.end(), t,
+                                   [](double v, const WalkSample& s) { return v < s.time; });
+  return it == track.begin() ? 0 : static_cast<std::size_t>(it - track.begin() - 1);
+}
+
+}  // namespace
+
+GoToTargetSettings GoToTargetSettings::from_toml(const toml::table& t, const std::string& origin) {
+  static const std::set<std::string> keys = {
+      "robot_type",   "learned_set",   "walk_sets",       "duration_s",        "start_x",          "start_y",
+      "start_spread_m", "heading_spread_deg", "settle_time_s", "half_length",  "half_width",
+      "quick_probability", "long_probability", "quick_leg_s", "long_leg_s",    "stop_s",
+      "quick_distance_m", "long_distance_m", "stop_grace_s", "stop_weight",    "fall_penalty_m", "noise"};
+  for (const auto& [key, value] : t) {
+    if (!keys.contains(std::string(key.str()))) {
+      throw opt::OptError(where(value, origin) + ": unknown key settings." + std::string(key.str()) +
+                          " for the go-to-target task");
+    }
+  }
+  GoToTargetSettings s;
+  const double type = number(t, "robot_type", origin);
+  if (type != std::floor(type) || type < 0 || type > 4) throw opt::OptError(origin + ": settings.robot_type must be 0..4");
+  s.robot_type = static_cast<int>(type);
+  const toml::node& learned = setting(t, "learned_set", origin);
+  if (!learned.is_string()) throw opt::OptError(where(learned, origin) + ": settings.learned_set must be a set name");
+  s.learned_set = *learned.value<std::string>();
+  const toml::node& sets = setting(t, "walk_sets", origin);
+  const toml::array* list = sets.as_array();
+  if (list == nullptr || list->empty()) throw opt::OptError(where(sets, origin) + ": settings.walk_sets must list set names");
+  s.walk_sets.clear();
+  for (const toml::node& n : *list) {
+    if (!n.is_string()) throw opt::OptError(where(sets, origin) + ": settings.walk_sets must list set names");
+    s.walk_sets.push_back(*n.value<std::string>());
+  }
+  if (std::find(s.walk_sets.begin(), s.walk_sets.end(), s.learned_set) == s.walk_sets.end()) {
+    throw opt::OptError(where(sets, origin) + ": settings.walk_sets must include the learned set '" +
+                        s.learned_set + "' (else the candidate is never walked)");
+  }
+  s.duration_s = at_least(t, "duration_s", 1.0, origin);
+  s.start_x = number(t, "start_x", origin);
+  s.start_y = number(t, "start_y", origin);
+  s.start_spread_m = at_least(t, "start_spread_m", 0.0, origin);
+  s.heading_spread_deg = at_least(t, "heading_spread_deg", 0.0, origin);
+  s.settle_time_s = at_least(t, "settle_time_s", 0.0, origin);
+  s.half_length = at_least(t, "half_length", 0.5, origin);
+  s.half_width = at_least(t, "half_width", 0.5, origin);
+  s.quick_probability = at_least(t, "quick_probability", 0.0, origin);
+  s.long_probability = at_least(t, "long_probability", 0.0, origin);
+  if (s.quick_probability + s.long_probability > 1.0) {
+    throw opt::OptError(origin + ": settings.quick_probability + long_probability must be <= 1 (the rest: stops)");
+  }
+  s.quick_leg_s = range(t, "quick_leg_s", origin);
+  s.long_leg_s = range(t, "long_leg_s", origin);
+  s.stop_s = range(t, "stop_s", origin);
+  s.quick_distance_m = range(t, "quick_distance_m", origin);
+  s.long_distance_m = range(t, "long_distance_m", origin);
+  s.stop_grace_s = at_least(t, "stop_grace_s", 0.0, origin);
+  s.stop_weight = at_least(t, "stop_weight", 0.0, origin);
+  s.fall_penalty_m = at_least(t, "fall_penalty_m", 0.0, origin);
+  const toml::node& noise = setting(t, "noise", origin);
+  if (!noise.is_boolean()) throw opt::OptError(where(noise, origin) + ": settings.noise must be true or false");
+  s.noise = *noise.value<bool>();
+  return s;
+}
+
+std::vector<CourseLeg> make_target_course(const GoToTargetSettings& s, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto uniform = [&](const std::array<double, 2>& r) { return r[0] + (r[1] - r[0]) * unit(rng); };
+  std::vector<CourseLeg> legs;
+  Eigen::Vector2d from(s.start_x, s.start_y);
+  double t = 0.0;
+  while (t < s.duration_s) {
+    CourseLeg leg;
+    const double pick = unit(rng);
+    leg.kind = pick < s.quick_probability                        ? CourseLeg::Kind::Quick
+               : pick < s.quick_probability + s.long_probability ? CourseLeg::Kind::Long
+                                                                 : CourseLeg::Kind::Stop;
+    leg.start = t;
+    const bool quick = leg.kind == CourseLeg::Kind::Quick;
+    leg.end = t + uniform(leg.kind == CourseLeg::Kind::Stop ? s.stop_s : quick ? s.quick_leg_s : s.long_leg_s);
+    if (leg.kind != CourseLeg::Kind::Stop) {
+      const std::array<double, 2>& distance = quick ? s.quick_distance_m : s.long_distance_m;
+      Eigen::Vector2d target = from;
+      for (int i = 0; i < kMaxDraws; ++i) {
+        const double bearing = 2.0 * std::numbers::pi * unit(rng);
+        target = from + uniform(distance) * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+        if (std::abs(target.x()) <= s.half_length && std::abs(target.y()) <= s.half_width) break;
+      }
+      target.x() = std::clamp(target.x(), -s.half_length, s.half_length);
+      target.y() = std::clamp(target.y(), -s.half_width, s.half_width);
+      leg.target = target;
+      from = target;
+    }
+    legs.push_back(leg);
+    t = leg.end;
+  }
+  legs.back().end = s.duration_s;
+  return legs;
+}
+
+GoToTargetResult score_target_course(const GoToTargetSettings& s, std::vector<CourseLeg> legs, WalkRunResult walk) {
+  GoToTargetResult r;
+  r.fell = walk.fell;
+  const std::vector<WalkSample>& track = walk.track;
+  if (!track.empty()) {
+    const double last = track.back().time;
+    for (const CourseLeg& leg : legs) {
+      if (leg.start >= last) break;
+      const std::size_t a = sample_at(track, leg.start);
+      const std::size_t b = sample_at(track, std::min(leg.end, last));
+      if (leg.kind == CourseLeg::Kind::Stop) {
+        const std::size_t from = sample_at(track, std::min(leg.start + s.stop_grace_s, leg.end));
+        for (std::size_t i = from + 1; i <= b; ++i) r.stop_moved_m += (track[i].position - track[i - 1].position).norm();
+      } else {
+        r.progress_m += (track[a].position - leg.target).norm() - (track[b].position - leg.target).norm();
+      }
+    }
+  }
+  r.fitness = r.progress_m - s.stop_weight * r.stop_moved_m - (r.fell ? s.fall_penalty_m : 0.0);
+  r.legs = std::move(legs);
+  r.walk = std::move(walk);
+  return r;
+}
+
+GoToTargetTask::GoToTargetTask(GoToTargetSettings settings, std::vector<std::string> parameters,
+                               const std::vector<double>& initial, std::filesystem::path data_dir)
+    : settings_(std::move(settings)), parameters_(std::move(parameters)), data_dir_(std::move(data_dir)) {
+  // The sets loaded once with the initial values as the learned set's layer: an unknown parameter name or
+  // set fails now, not in every trial.
+  try {
+    const agent::walk::WalkSets sets = agent::walk::load_walk_sets(settings_.robot_type, data_dir_, {},
+                                                                   {{settings_.learned_set, walk_layer(initial)}});
+    for (const std::string& set : settings_.walk_sets) {
+      if (!sets.contains(set)) throw opt::OptError("go-to-target: settings.walk_sets names '" + set + "', not a walk set");
+    }
+  } catch (const agent::walk::WalkParamsError& e) {
+    throw opt::OptError(std::string("go-to-target: ") + e.what());
+  }
+}
+
+std::string GoToTargetTask::walk_layer(const std::vector<double>& x) const {
+  if (x.size() != parameters_.size()) {
+    throw std::invalid_argument(fmt::format("go-to-target: {} parameters for a space of {}", x.size(), parameters_.size()));
+  }
+  return parameter_lines(parameters_, x);
+}
+
+GoToTargetResult GoToTargetTask::run(const std::vector<double>& x, std::uint64_t seed) const {
+  const GoToTargetSettings& s = settings_;
+  std::vector<CourseLeg> legs = make_target_course(s, seed);
+  WalkRunConfig run;
+  run.robot_type = s.robot_type;
+  run.seed = seed;
+  run.noise = s.noise;
+  run.settle_time = s.settle_time_s;
+  run.duration = s.duration_s;
+  run.start = Eigen::Vector2d(s.start_x, s.start_y);
+  run.start_spread = s.start_spread_m;
+  run.heading_spread_deg = s.heading_spread_deg;
+  run.stop_after_fall = true;
+  run.data_dir = data_dir_;
+  run.walk_set_layers = {{s.learned_set, walk_layer(x)}};
+  const agent::Parameters params = behavior_parameters(s.robot_type, data_dir_);
+  const std::vector<std::string> sets = s.walk_sets;
+  run.task = [&params, sets, legs]() -> std::unique_ptr<agent::Behavior> {
+    return std::make_unique<TargetCourse>(params, sets, legs);
+  };
+  return score_target_course(s, std::move(legs), run_walk(run));
+}
+
+opt::TrialOutcome GoToTargetTask::trial(const std::vector<double>& x, std::uint64_t seed) {
+  const GoToTargetResult r = run(x, seed);
+  return {r.fitness, !r.fell};
+}
+
+std::string GoToTargetTask::format_params(const opt::SearchSpace& space, const std::vector<double>& x) const {
+  // A walk parameter layer for the learned set: data/params/walk/type<N>/<set>.toml or `--walk-params`.
+  return fmt::format("# go-to-target: the walk set '{}' learned for robot type {} (release names and units)\n",
+                     settings_.learned_set, settings_.robot_type) +
+         parameter_lines(space.names(), x);
+}
+
+std::unique_ptr<GoToTargetTask> make_go_to_target_task(const opt::TaskFile& file) {
+  const std::string origin = file.path.string();
+  GoToTargetSettings settings = GoToTargetSettings::from_toml(file.settings, origin);
+  try {
+    return std::make_unique<GoToTargetTask>(std::move(settings), file.space.names(), file.space.initial());
+  } catch (const opt::OptError& e) {
+    throw opt::OptError(origin + ": " + e.what());
+  } catch (const std::exception& e) {
+    throw opt::OptError(origin + ": go-to-target: " + e.what());
+  }
+}
+
+}  // namespace kicklab::tasks

@@ -1,0 +1,107 @@
+#pragma once
+// The "go-to-target" walk optimization task (issue 9; UT Austin Villa 2011, paper 001 section 4.2): an
+// obstacle course of target positions that a kicklab Nao of one robot type walks with GoToTarget, as UT's
+// goToTarget subtask did. The candidate is a layer of walk parameters (the release's names and units,
+// data/params/walk/) on one walk set, `learned_set`; the behaviour may use the sets `walk_sets` (the
+// goToTarget task: the base set "initial" only; the sprint task: "initial" and "sprint", the first held).
+//
+// The course (seeded: each trial's seed gives its own): from the start, legs one after another until
+// duration_s, each drawn with the probabilities of [settings]:
+//   quick  a target quick_distance_m away (uniform in the range) in a random direction from the previous
+//          target, held only quick_leg_s (uniform): the target changes before it is reached (reaction);
+//   long   a target long_distance_m away, held long_leg_s: the straight-line speed;
+//   stop   no target for stop_s: the robot is asked to stand where it is (stops at different times).
+// Targets lie within +-half_length, +-half_width of the field's centre (drawn again when not). The agent
+// always walks and turns toward its current target at the same time (GoToTarget with no final heading).
+//
+// Fitness (ground truth of the torso, per leg, over the part of the leg before the run ended):
+//   + progress: a target leg's distance to its target at the leg's start minus at its end (m);
+//   - stop_weight x the path the torso travels during a stop leg after its first stop_grace_s (m): the walk
+//     needs a step or two to stop; moving on after that is instability;
+//   - fall_penalty_m once for a fall (the run ends 1 s after it, so the legs after it give nothing).
+// A trial succeeds when the robot did not fall. The fitness is in metres: a fall costs as much as
+// fall_penalty_m of progress.
+//
+// [settings] (every key required; an unknown key is an OptError naming the file):
+//   robot_type, learned_set, walk_sets (array of set names), duration_s, start_x, start_y, start_spread_m,
+//   heading_spread_deg, settle_time_s, half_length, half_width, quick_probability, long_probability (the
+//   rest: stops), quick_leg_s, long_leg_s, stop_s, quick_distance_m, long_distance_m (each [min, max]),
+//   stop_grace_s, stop_weight, fall_penalty_m, noise (bool).
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "opt/task_file.hpp"
+#include "tasks/opt_task.hpp"
+#include "tasks/walk_trials.hpp"
+
+namespace kicklab::tasks {
+
+struct GoToTargetSettings {
+  int robot_type = 0;
+  std::string learned_set = "initial";
+  std::vector<std::string> walk_sets = {"initial"};
+  double duration_s = 0.0;
+  double start_x = 0.0, start_y = 0.0, start_spread_m = 0.0, heading_spread_deg = 0.0;
+  double settle_time_s = 0.0;
+  double half_length = 0.0, half_width = 0.0;
+  double quick_probability = 0.0, long_probability = 0.0;
+  std::array<double, 2> quick_leg_s{}, long_leg_s{}, stop_s{};
+  std::array<double, 2> quick_distance_m{}, long_distance_m{};
+  double stop_grace_s = 0.0, stop_weight = 0.0, fall_penalty_m = 0.0;
+  bool noise = true;
+
+  static GoToTargetSettings from_toml(const toml::table& settings, const std::string& origin);
+};
+
+// One leg of the course: a target held until `end` (s since the task began), or a stop.
+struct CourseLeg {
+  enum class Kind { Quick, Long, Stop };
+  Kind kind = Kind::Quick;
+  double start = 0.0, end = 0.0;                     // s since the task began
+  Eigen::Vector2d target = Eigen::Vector2d::Zero();  // field frame (unused for a stop)
+};
+
+// The seeded course: legs covering [0, duration_s).
+std::vector<CourseLeg> make_target_course(const GoToTargetSettings& settings, std::uint64_t seed);
+
+struct GoToTargetResult {
+  double fitness = 0.0;
+  double progress_m = 0.0;    // summed over the target legs
+  double stop_moved_m = 0.0;  // summed over the stop legs, after their grace time
+  bool fell = false;
+  std::vector<CourseLeg> legs;
+  WalkRunResult walk;
+};
+
+// The fitness of a walk run over a course (the rules above).
+GoToTargetResult score_target_course(const GoToTargetSettings& settings, std::vector<CourseLeg> legs,
+                                     WalkRunResult walk);
+
+class GoToTargetTask : public OptimizationTask {
+ public:
+  // `parameters`: the search space's names, walk parameter keys, and their initial values (checked with
+  // them: OptError for a key the walk does not have, a value it cannot walk with, a set the data has not).
+  GoToTargetTask(GoToTargetSettings settings, std::vector<std::string> parameters, const std::vector<double>& initial,
+                 std::filesystem::path data_dir = {});
+  std::string_view name() const override { return "go-to-target"; }
+  opt::TrialOutcome trial(const std::vector<double>& x, std::uint64_t seed) override;
+  std::string format_params(const opt::SearchSpace& space, const std::vector<double>& x) const override;
+  GoToTargetResult run(const std::vector<double>& x, std::uint64_t seed) const;
+  // The walk layer of x on the learned set (release names and units).
+  std::string walk_layer(const std::vector<double>& x) const;
+  const GoToTargetSettings& settings() const { return settings_; }
+
+ private:
+  GoToTargetSettings settings_;
+  std::vector<std::string> parameters_;
+  std::filesystem::path data_dir_;
+};
+
+std::unique_ptr<GoToTargetTask> make_go_to_target_task(const opt::TaskFile& file);
+
+}  // namespace kicklab::tasks

@@ -1,0 +1,1 @@
+kicklab_test(tasks_walk_opt DEPS kicklab_tasks kicklab_agent kicklab_server)

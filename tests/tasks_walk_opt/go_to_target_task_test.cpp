@@ -1,0 +1,168 @@
+// The go-to-target walk optimization task (issue 9): the seeded course (its legs, targets and kinds), the
+// fitness on hand-made tracks, bad settings as OptErrors naming the file, and on the embedded simulator a
+// shortened course walked with the shipped walk, the candidate's layer taking effect on the learned set.
+#include <gtest/gtest.h>
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "opt/task_file.hpp"
+#include "tasks/go_to_target_task.hpp"
+#include "tasks/opt_task.hpp"
+
+namespace kicklab::tasks {
+namespace {
+
+std::filesystem::path task_path() { return std::filesystem::path(KICKLAB_DATA_DIR) / "opt/tasks/go_to_target.toml"; }
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+GoToTargetSettings shipped_settings() {
+  const opt::TaskFile f = opt::load_task_file(task_path());
+  return GoToTargetSettings::from_toml(f.settings, f.path.string());
+}
+
+TEST(GoToTargetCourse, LegsCoverTheRunWithTargetsInTheRegionAtTheirDistances) {
+  const GoToTargetSettings s = shipped_settings();
+  std::map<CourseLeg::Kind, int> kinds;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const std::vector<CourseLeg> legs = make_target_course(s, seed);
+    ASSERT_FALSE(legs.empty());
+    EXPECT_DOUBLE_EQ(legs.front().start, 0.0);
+    EXPECT_DOUBLE_EQ(legs.back().end, s.duration_s);
+    Eigen::Vector2d from(s.start_x, s.start_y);
+    for (std::size_t i = 0; i < legs.size(); ++i) {
+      const CourseLeg& leg = legs[i];
+      if (i > 0) {
+        EXPECT_DOUBLE_EQ(leg.start, legs[i - 1].end);
+      }
+      ++kinds[leg.kind];
+      const double length = leg.end - leg.start;
+      if (i + 1 < legs.size()) {
+        const auto& r = leg.kind == CourseLeg::Kind::Quick ? s.quick_leg_s
+                        : leg.kind == CourseLeg::Kind::Long ? s.long_leg_s
+                                                            : s.stop_s;
+        EXPECT_GE(length, r[0] - 1e-9);
+        EXPECT_LE(length, r[1] + 1e-9);
+      }
+      if (leg.kind == CourseLeg::Kind::Stop) continue;
+      EXPECT_LE(std::abs(leg.target.x()), s.half_length + 1e-9);
+      EXPECT_LE(std::abs(leg.target.y()), s.half_width + 1e-9);
+      const auto& d = leg.kind == CourseLeg::Kind::Quick ? s.quick_distance_m : s.long_distance_m;
+      EXPECT_LE((leg.target - from).norm(), d[1] + 1e-9);  // clamping into the region only shortens it
+      from = leg.target;
+    }
+  }
+  // 20 courses of 30 s: every kind, in roughly the shipped proportions (0.45 / 0.35 / 0.2 of the legs).
+  const double total = kinds[CourseLeg::Kind::Quick] + kinds[CourseLeg::Kind::Long] + kinds[CourseLeg::Kind::Stop];
+  EXPECT_NEAR(kinds[CourseLeg::Kind::Quick] / total, 0.45, 0.12);
+  EXPECT_NEAR(kinds[CourseLeg::Kind::Long] / total, 0.35, 0.12);
+  EXPECT_NEAR(kinds[CourseLeg::Kind::Stop] / total, 0.20, 0.10);
+  // Seeded: the same seed the same course, another seed another.
+  const auto a = make_target_course(s, 4), b = make_target_course(s, 4), c = make_target_course(s, 5);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].target, b[i].target);
+  EXPECT_TRUE(a.size() != c.size() || a[0].end != c[0].end || a[0].target != c[0].target);
+}
+
+// A straight track at 0.5 m/s: the fitness is the progress toward each target, minus the path during a
+// stop after its grace time, minus the fall penalty.
+TEST(GoToTargetScore, ProgressStopsAndFallsByHand) {
+  GoToTargetSettings s = shipped_settings();
+  s.stop_grace_s = 1.0;
+  s.stop_weight = 2.0;
+  s.fall_penalty_m = 5.0;
+  std::vector<CourseLeg> legs(3);
+  legs[0] = {CourseLeg::Kind::Long, 0.0, 4.0, Eigen::Vector2d(10.0, 0.0)};
+  legs[1] = {CourseLeg::Kind::Stop, 4.0, 7.0, Eigen::Vector2d::Zero()};
+  legs[2] = {CourseLeg::Kind::Quick, 7.0, 9.0, Eigen::Vector2d(-10.0, 0.0)};
+  WalkRunResult walk;
+  for (int k = 0; k <= 450; ++k) {
+    WalkSample sample;
+    sample.time = k / 50.0;  // exact at the legs' ends
+    sample.position = Eigen::Vector2d(0.5 * sample.time, 0.0);  // always toward +x
+    walk.track.push_back(sample);
+  }
+  const GoToTargetResult r = score_target_course(s, legs, walk);
+  // Leg 0: 2 m toward (10, 0). The stop: 0.5 m/s for the 2 s after its grace, 1 m. Leg 2: 1 m away from (-10, 0).
+  EXPECT_NEAR(r.progress_m, 2.0 - 1.0, 1e-9);
+  EXPECT_NEAR(r.stop_moved_m, 1.0, 1e-9);
+  EXPECT_NEAR(r.fitness, 1.0 - 2.0 * 1.0, 1e-9);
+  EXPECT_FALSE(r.fell);
+  // A fall at 5 s: the track ends 1 s later; the last leg gives nothing.
+  walk.fell = true;
+  walk.fall_time = 5.0;
+  walk.track.resize(301);  // to 6 s
+  const GoToTargetResult f = score_target_course(s, legs, walk);
+  EXPECT_NEAR(f.progress_m, 2.0, 1e-9);
+  EXPECT_NEAR(f.stop_moved_m, 0.5 * 1.0, 1e-9);  // 5 s .. 6 s
+  EXPECT_NEAR(f.fitness, 2.0 - 2.0 * 0.5 - 5.0, 1e-9);
+  EXPECT_TRUE(f.fell);
+}
+
+TEST(GoToTargetTask, BadSettingsNameTheFile) {
+  const std::string text = read_text(task_path());
+  const auto expect_error = [&](const std::string& changed, const std::string& what) {
+    try {
+      make_optimization_task(opt::parse_task_file(changed, "bad_walk.toml"));
+      ADD_FAILURE() << "no error for " << what;
+    } catch (const opt::OptError& e) {
+      EXPECT_NE(std::string(e.what()).find("bad_walk.toml"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  expect_error(replaced(text, "robot_type = 0", "robot_type = 0\nspeed = 3"), "speed");
+  expect_error(replaced(text, "learned_set = \"initial\"", "learned_set = \"sprint\""), "learned set 'sprint'");
+  expect_error(replaced(text, "walk_sets = [\"initial\"]", "walk_sets = [\"initial\", \"sprnt\"]"), "sprnt");
+  expect_error(replaced(text, "stop_s = [1.0, 2.0]", "stop_s = [2.0, 1.0]"), "stop_s");
+  expect_error(replaced(text, "quick_probability = 0.45", "quick_probability = 0.75"), "quick_probability");
+  expect_error(replaced(text, "name = \"step_height\"", "name = \"step_hieght\""), "step_hieght");
+}
+
+// The shipped walk on a 12 s course: it walks toward its targets (positive progress), does not fall, and
+// the same seed gives the same fitness; the candidate's layer is walked: much shorter steps progress less.
+TEST(GoToTargetTask, ShortCourseOnTheSimulator) {
+  const std::string text = replaced(read_text(task_path()), "duration_s = 30.0", "duration_s = 12.0");
+  const opt::TaskFile file = opt::parse_task_file(text, task_path().string());
+  auto task = make_go_to_target_task(file);
+  std::vector<double> x = file.space.initial();
+  const GoToTargetResult r = task->run(x, 3);
+  std::printf("initial: fitness %.3f progress %.3f stop moved %.3f fell %d legs %zu\n", r.fitness, r.progress_m,
+              r.stop_moved_m, r.fell, r.legs.size());
+  EXPECT_FALSE(r.fell);
+  EXPECT_GT(r.progress_m, 1.0);
+  EXPECT_EQ(task->run(x, 3).fitness, r.fitness);
+  const std::vector<std::string> names = file.space.names();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == "max_step_size_x") x[i] = file.space[i].min;
+    if (names[i] == "max_step_size_angle") x[i] = file.space[i].min;
+  }
+  const GoToTargetResult slow = task->run(x, 3);
+  std::printf("short steps: fitness %.3f progress %.3f fell %d\n", slow.fitness, slow.progress_m, slow.fell);
+  EXPECT_LT(slow.progress_m, r.progress_m - 0.3);
+  // best.params is a walk layer of the searched names.
+  const std::string params = task->format_params(file.space, file.space.initial());
+  const toml::table layer = toml::parse(params);
+  EXPECT_EQ(layer.size(), names.size()) << params;
+  EXPECT_DOUBLE_EQ(layer["max_step_size_x"].value_or(0.0), 140.2) << params;
+}
+
+}  // namespace
+}  // namespace kicklab::tasks
