@@ -164,5 +164,30 @@ TEST(GoToTargetTask, ShortCourseOnTheSimulator) {
   EXPECT_DOUBLE_EQ(layer["max_step_size_x"].value_or(0.0), 140.2) << params;
 }
 
+// sprint.toml: the same course learning the sprint set, the goToTarget set ("initial") held: its initial
+// values are the sprint set's, and the layer reaches the sprint set only (GoToTarget sprints on the long
+// legs, so shorter sprint steps progress less).
+TEST(GoToTargetTask, SprintFileLearnsTheSprintSetWithTheOtherHeld) {
+  const std::filesystem::path path = std::filesystem::path(KICKLAB_DATA_DIR) / "opt/tasks/sprint.toml";
+  const std::string text = replaced(read_text(path), "duration_s = 30.0", "duration_s = 12.0");
+  const opt::TaskFile file = opt::parse_task_file(text, path.string());
+  auto task = make_go_to_target_task(file);
+  EXPECT_EQ(task->settings().learned_set, "sprint");
+  EXPECT_EQ(task->settings().walk_sets, (std::vector<std::string>{"initial", "sprint"}));
+  std::vector<double> x = file.space.initial();
+  const std::vector<std::string> names = file.space.names();
+  std::size_t step_x = names.size();
+  for (std::size_t i = 0; i < names.size(); ++i) step_x = names[i] == "max_step_size_x" ? i : step_x;
+  ASSERT_LT(step_x, names.size());
+  EXPECT_DOUBLE_EQ(x[step_x], 128.0);  // data/params/walk/sprint.toml
+  const GoToTargetResult sprint = task->run(x, 3);
+  x[step_x] = file.space[step_x].min;
+  const GoToTargetResult short_sprint = task->run(x, 3);
+  std::printf("sprint set: progress %.3f, with 60 mm sprint steps %.3f\n", sprint.progress_m, short_sprint.progress_m);
+  EXPECT_FALSE(sprint.fell);
+  EXPECT_GT(sprint.progress_m, 1.0);
+  EXPECT_NE(short_sprint.progress_m, sprint.progress_m);
+}
+
 }  // namespace
 }  // namespace kicklab::tasks
