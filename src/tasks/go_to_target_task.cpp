@@ -6,10 +6,10 @@
 #include <cmath>
 #include <numbers>
 #include <random>
-#include <set>
 
 #include "agent/behavior/go_to_target.hpp"
 #include "agent/motion/walk/walk_sets.hpp"
+#include "tasks/task_settings.hpp"
 #include "tasks/walk_course.hpp"
 
 namespace kicklab::tasks {
@@ -17,43 +17,6 @@ namespace kicklab::tasks {
 namespace {
 
 constexpr int kMaxDraws = 50;  // attempts at a target inside the field region before clamping it
-
-const toml::node& setting(const toml::table& t, const std::string& key, const std::string& origin) {
-  const toml::node* n = t.get(key);
-  if (n == nullptr) throw opt::OptError(origin + ": [settings] misses '" + key + "'");
-  return *n;
-}
-
-std::string where(const toml::node& n, const std::string& origin) {
-  return origin + ":" + std::to_string(n.source().begin.line);
-}
-
-double number(const toml::table& t, const std::string& key, const std::string& origin) {
-  const toml::node& n = setting(t, key, origin);
-  const auto v = n.value<double>();
-  if (!v || !std::isfinite(*v)) throw opt::OptError(where(n, origin) + ": settings." + key + " must be a number");
-  return *v;
-}
-
-double at_least(const toml::table& t, const std::string& key, double min, const std::string& origin) {
-  const double v = number(t, key, origin);
-  if (v < min) throw opt::OptError(origin + ": settings." + key + " must be >= " + fmt::format("{}", min));
-  return v;
-}
-
-std::array<double, 2> range(const toml::table& t, const std::string& key, const std::string& origin) {
-  const toml::node& n = setting(t, key, origin);
-  const toml::array* a = n.as_array();
-  std::array<double, 2> r{};
-  if (a == nullptr || a->size() != 2 || !(*a)[0].value<double>() || !(*a)[1].value<double>()) {
-    throw opt::OptError(where(n, origin) + ": settings." + key + " must be [min, max]");
-  }
-  r = {*(*a)[0].value<double>(), *(*a)[1].value<double>()};
-  if (!(r[0] > 0.0) || r[1] < r[0]) {
-    throw opt::OptError(where(n, origin) + ": settings." + key + " must be [min, max] with 0 < min <= max");
-  }
-  return r;
-}
 
 // The training-only behaviour that walks the course: GoToTarget toward each leg's target, stand on a stop.
 class TargetCourse : public agent::Behavior {
@@ -96,35 +59,20 @@ std::size_t sample_at(const std::vector<WalkSample>& track, double t) {
 }  // namespace
 
 GoToTargetSettings GoToTargetSettings::from_toml(const toml::table& t, const std::string& origin) {
-  static const std::set<std::string> keys = {
-      "robot_type",   "learned_set",   "walk_sets",       "duration_s",        "start_x",          "start_y",
-      "start_spread_m", "heading_spread_deg", "settle_time_s", "half_length",  "half_width",
-      "quick_probability", "long_probability", "quick_leg_s", "long_leg_s",    "stop_s",
-      "quick_distance_m", "long_distance_m", "stop_grace_s", "stop_weight",    "fall_penalty_m", "noise"};
-  for (const auto& [key, value] : t) {
-    if (!keys.contains(std::string(key.str()))) {
-      throw opt::OptError(where(value, origin) + ": unknown key settings." + std::string(key.str()) +
-                          " for the go-to-target task");
-    }
-  }
+  using namespace settings;
+  check_keys(t,
+             {"robot_type", "learned_set", "walk_sets", "duration_s", "start_x", "start_y", "start_spread_m",
+              "heading_spread_deg", "settle_time_s", "half_length", "half_width", "quick_probability",
+              "long_probability", "quick_leg_s", "long_leg_s", "stop_s", "quick_distance_m", "long_distance_m",
+              "stop_grace_s", "stop_weight", "fall_penalty_m", "noise"},
+             "go-to-target", origin);
   GoToTargetSettings s;
-  const double type = number(t, "robot_type", origin);
-  if (type != std::floor(type) || type < 0 || type > 4) throw opt::OptError(origin + ": settings.robot_type must be 0..4");
-  s.robot_type = static_cast<int>(type);
-  const toml::node& learned = setting(t, "learned_set", origin);
-  if (!learned.is_string()) throw opt::OptError(where(learned, origin) + ": settings.learned_set must be a set name");
-  s.learned_set = *learned.value<std::string>();
-  const toml::node& sets = setting(t, "walk_sets", origin);
-  const toml::array* list = sets.as_array();
-  if (list == nullptr || list->empty()) throw opt::OptError(where(sets, origin) + ": settings.walk_sets must list set names");
-  s.walk_sets.clear();
-  for (const toml::node& n : *list) {
-    if (!n.is_string()) throw opt::OptError(where(sets, origin) + ": settings.walk_sets must list set names");
-    s.walk_sets.push_back(*n.value<std::string>());
-  }
+  s.robot_type = settings::robot_type(t, origin);
+  s.learned_set = text(t, "learned_set", origin);
+  s.walk_sets = texts(t, "walk_sets", origin);
   if (std::find(s.walk_sets.begin(), s.walk_sets.end(), s.learned_set) == s.walk_sets.end()) {
-    throw opt::OptError(where(sets, origin) + ": settings.walk_sets must include the learned set '" +
-                        s.learned_set + "' (else the candidate is never walked)");
+    throw opt::OptError(origin + ": settings.walk_sets must include the learned set '" + s.learned_set +
+                        "' (else the candidate is never walked)");
   }
   s.duration_s = at_least(t, "duration_s", 1.0, origin);
   s.start_x = number(t, "start_x", origin);
@@ -147,9 +95,7 @@ GoToTargetSettings GoToTargetSettings::from_toml(const toml::table& t, const std
   s.stop_grace_s = at_least(t, "stop_grace_s", 0.0, origin);
   s.stop_weight = at_least(t, "stop_weight", 0.0, origin);
   s.fall_penalty_m = at_least(t, "fall_penalty_m", 0.0, origin);
-  const toml::node& noise = setting(t, "noise", origin);
-  if (!noise.is_boolean()) throw opt::OptError(where(noise, origin) + ": settings.noise must be true or false");
-  s.noise = *noise.value<bool>();
+  s.noise = boolean(t, "noise", origin);
   return s;
 }
 
@@ -216,16 +162,20 @@ GoToTargetResult score_target_course(const GoToTargetSettings& s, std::vector<Co
 GoToTargetTask::GoToTargetTask(GoToTargetSettings settings, std::vector<std::string> parameters,
                                const std::vector<double>& initial, std::filesystem::path data_dir)
     : settings_(std::move(settings)), parameters_(std::move(parameters)), data_dir_(std::move(data_dir)) {
-  // The sets loaded once with the initial values as the learned set's layer: an unknown parameter name or
-  // set fails now, not in every trial.
+  check_walk_candidate("go-to-target", settings_.robot_type, data_dir_, settings_.learned_set, walk_layer(initial),
+                       settings_.walk_sets);
+}
+
+void check_walk_candidate(const std::string& task, int robot_type, const std::filesystem::path& data_dir,
+                          const std::string& learned_set, const std::string& layer,
+                          const std::vector<std::string>& walk_sets) {
   try {
-    const agent::walk::WalkSets sets = agent::walk::load_walk_sets(settings_.robot_type, data_dir_, {},
-                                                                   {{settings_.learned_set, walk_layer(initial)}});
-    for (const std::string& set : settings_.walk_sets) {
-      if (!sets.contains(set)) throw opt::OptError("go-to-target: settings.walk_sets names '" + set + "', not a walk set");
+    const agent::walk::WalkSets sets = agent::walk::load_walk_sets(robot_type, data_dir, {}, {{learned_set, layer}});
+    for (const std::string& set : walk_sets) {
+      if (!sets.contains(set)) throw opt::OptError(task + ": settings.walk_sets names '" + set + "', not a walk set");
     }
   } catch (const agent::walk::WalkParamsError& e) {
-    throw opt::OptError(std::string("go-to-target: ") + e.what());
+    throw opt::OptError(task + ": " + e.what());
   }
 }
 

@@ -104,4 +104,10 @@ class GoToTargetTask : public OptimizationTask {
 
 std::unique_ptr<GoToTargetTask> make_go_to_target_task(const opt::TaskFile& file);
 
+// The walk sets of a type loaded once with `layer` on `learned_set`, and every name of `walk_sets` a set:
+// a walk task's candidate checked before its first trial. OptError ("<task>: ...") otherwise.
+void check_walk_candidate(const std::string& task, int robot_type, const std::filesystem::path& data_dir,
+                          const std::string& learned_set, const std::string& layer,
+                          const std::vector<std::string>& walk_sets);
+
 }  // namespace kicklab::tasks

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 
+#include "tasks/drive_ball_task.hpp"
 #include "tasks/go_to_target_task.hpp"
 #include "tasks/kick_approach_task.hpp"
 #include "tasks/kick_distance_task.hpp"
@@ -20,6 +21,7 @@ using TaskMaker = std::function<std::unique_ptr<OptimizationTask>(const opt::Tas
 
 const std::map<std::string, TaskMaker>& registry() {
   static const std::map<std::string, TaskMaker> tasks = {
+      {"drive-ball-to-goal", [](const opt::TaskFile& f) -> std::unique_ptr<OptimizationTask> { return make_drive_ball_task(f); }},
       {"go-to-target", [](const opt::TaskFile& f) -> std::unique_ptr<OptimizationTask> { return make_go_to_target_task(f); }},
       {"kick-approach", make_kick_approach_task},
       {"kick-distance", [](const opt::TaskFile& f) -> std::unique_ptr<OptimizationTask> { return make_kick_distance_task(f); }},

@@ -69,7 +69,7 @@ TEST(LegSwingTask, ATrialIsAFunctionOfParametersAndSeed) {
 
 TEST(LegSwingTask, RegisteredAndCheckedSettings) {
   EXPECT_EQ(kicklab::tasks::optimization_task_names(),
-            (std::vector<std::string>{"go-to-target", "kick-approach", "kick-distance", "leg-swing"}));
+            (std::vector<std::string>{"drive-ball-to-goal", "go-to-target", "kick-approach", "kick-distance", "leg-swing"}));
   TaskFile f = leg_swing_file();
   EXPECT_EQ(kicklab::tasks::make_optimization_task(f)->name(), "leg-swing");
   const std::string params = kicklab::tasks::make_optimization_task(f)->format_params(f.space, {1.5, 40.0});

@@ -191,3 +191,71 @@ TEST(GoToTargetTask, SprintFileLearnsTheSprintSetWithTheOtherHeld) {
 
 }  // namespace
 }  // namespace kicklab::tasks
+
+#include "tasks/drive_ball_task.hpp"
+
+namespace kicklab::tasks {
+namespace {
+
+std::filesystem::path drive_path() {
+  return std::filesystem::path(KICKLAB_DATA_DIR) / "opt/tasks/drive_ball_to_goal.toml";
+}
+
+TEST(DriveBallTask, StartsAroundTheBallAtTheirDistancesAndHeadings) {
+  const opt::TaskFile f = opt::load_task_file(drive_path());
+  const DriveBallSettings s = DriveBallSettings::from_toml(f.settings, f.path.string());
+  double min_heading = 180.0, max_heading = -180.0;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    const DriveBallStart st = drive_ball_start(s, seed);
+    const double d = (st.position - s.ball).norm();
+    EXPECT_GE(d, s.start_distance_m[0] - 1e-9);
+    EXPECT_LE(d, s.start_distance_m[1] + 1e-9);
+    min_heading = std::min(min_heading, st.heading_deg);
+    max_heading = std::max(max_heading, st.heading_deg);
+    sum += (st.position - s.ball).normalized();
+  }
+  EXPECT_LT(sum.norm() / 200.0, 0.2);  // all round the ball, not on one side
+  EXPECT_LT(min_heading, -150.0);
+  EXPECT_GT(max_heading, 150.0);
+  EXPECT_EQ(drive_ball_start(s, 7).position, drive_ball_start(s, 7).position);
+}
+
+TEST(DriveBallTask, BadSettingsNameTheFile) {
+  const std::string text = read_text(drive_path());
+  for (const auto& [from, to, what] : std::vector<std::array<std::string, 3>>{
+           {"ball_x = 0.0", "ball_x = 0.0\nball_z = 1", "ball_z"},
+           {"learned_set = \"positioning\"", "learned_set = \"dribble\"", "learned set 'dribble'"},
+           {"start_distance_m = [0.5, 2.0]", "start_distance_m = [0.5]", "start_distance_m"},
+           {"name = \"phase_length\"", "name = \"phase_len\"", "phase_len"}}) {
+    try {
+      make_optimization_task(opt::parse_task_file(replaced(text, from, to), "bad_drive.toml"));
+      ADD_FAILURE() << "no error for " << what;
+    } catch (const opt::OptError& e) {
+      EXPECT_NE(std::string(e.what()).find("bad_drive.toml"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  }
+}
+
+// On the simulator: from behind the ball it dribbles the ball toward the goal; the seed gives the same run.
+TEST(DriveBallTask, DribblesTowardTheGoalOnTheSimulator) {
+  const opt::TaskFile file = opt::load_task_file(drive_path());
+  auto task = make_drive_ball_task(file);
+  double sum = 0.0;
+  int falls = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const DriveBallResult r = task->run(file.space.initial(), seed);
+    std::printf("seed %llu: start (%.2f, %.2f) heading %.0f: progress %.3f fell %d\n",
+                static_cast<unsigned long long>(seed), r.start.position.x(), r.start.position.y(), r.start.heading_deg,
+                r.progress_m, r.fell);
+    sum += r.progress_m;
+    falls += r.fell ? 1 : 0;
+  }
+  EXPECT_EQ(falls, 0);
+  EXPECT_GT(sum / 3.0, 0.5);
+  EXPECT_EQ(task->run(file.space.initial(), 2).fitness, task->run(file.space.initial(), 2).fitness);
+}
+
+}  // namespace
+}  // namespace kicklab::tasks
