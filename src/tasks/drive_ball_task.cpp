@@ -57,11 +57,7 @@ DriveBallTask::DriveBallTask(DriveBallSettings settings, std::vector<std::string
 }
 
 std::string DriveBallTask::walk_layer(const std::vector<double>& x) const {
-  if (x.size() != parameters_.size()) {
-    throw std::invalid_argument(
-        fmt::format("drive-ball-to-goal: {} parameters for a space of {}", x.size(), parameters_.size()));
-  }
-  return parameter_lines(parameters_, x);
+  return walk_candidate_layer("drive-ball-to-goal", parameters_, x);
 }
 
 DriveBallResult DriveBallTask::run(const std::vector<double>& x, std::uint64_t seed) const {
@@ -101,21 +97,14 @@ opt::TrialOutcome DriveBallTask::trial(const std::vector<double>& x, std::uint64
 }
 
 std::string DriveBallTask::format_params(const opt::SearchSpace& space, const std::vector<double>& x) const {
-  return fmt::format("# drive-ball-to-goal: the walk set '{}' learned for robot type {} (release names and units)\n",
-                     settings_.learned_set, settings_.robot_type) +
-         parameter_lines(space.names(), x);
+  return walk_set_params("drive-ball-to-goal", settings_.learned_set, settings_.robot_type, space, x);
 }
 
 std::unique_ptr<DriveBallTask> make_drive_ball_task(const opt::TaskFile& file) {
-  const std::string origin = file.path.string();
-  DriveBallSettings settings = DriveBallSettings::from_toml(file.settings, origin);
-  try {
+  DriveBallSettings settings = DriveBallSettings::from_toml(file.settings, file.path.string());
+  return built_for_file(file, "drive-ball-to-goal", [&] {
     return std::make_unique<DriveBallTask>(std::move(settings), file.space.names(), file.space.initial());
-  } catch (const opt::OptError& e) {
-    throw opt::OptError(origin + ": " + e.what());
-  } catch (const std::exception& e) {
-    throw opt::OptError(origin + ": drive-ball-to-goal: " + e.what());
-  }
+  });
 }
 
 }  // namespace kicklab::tasks

@@ -180,10 +180,23 @@ void check_walk_candidate(const std::string& task, int robot_type, const std::fi
 }
 
 std::string GoToTargetTask::walk_layer(const std::vector<double>& x) const {
-  if (x.size() != parameters_.size()) {
-    throw std::invalid_argument(fmt::format("go-to-target: {} parameters for a space of {}", x.size(), parameters_.size()));
+  return walk_candidate_layer("go-to-target", parameters_, x);
+}
+
+std::string walk_candidate_layer(std::string_view task, const std::vector<std::string>& names,
+                                 const std::vector<double>& x) {
+  if (x.size() != names.size()) {
+    throw std::invalid_argument(fmt::format("{}: {} parameters for a space of {}", task, x.size(), names.size()));
   }
-  return parameter_lines(parameters_, x);
+  return parameter_lines(names, x);
+}
+
+std::string walk_set_params(std::string_view task, const std::string& set, int robot_type,
+                            const opt::SearchSpace& space, const std::vector<double>& x) {
+  // A walk parameter layer for the set: data/params/walk/type<N>/<set>.toml or `--walk-params`.
+  return fmt::format("# {}: the walk set '{}' learned for robot type {} (release names and units)\n", task, set,
+                     robot_type) +
+         parameter_lines(space.names(), x);
 }
 
 GoToTargetResult GoToTargetTask::run(const std::vector<double>& x, std::uint64_t seed) const {
@@ -215,22 +228,14 @@ opt::TrialOutcome GoToTargetTask::trial(const std::vector<double>& x, std::uint6
 }
 
 std::string GoToTargetTask::format_params(const opt::SearchSpace& space, const std::vector<double>& x) const {
-  // A walk parameter layer for the learned set: data/params/walk/type<N>/<set>.toml or `--walk-params`.
-  return fmt::format("# go-to-target: the walk set '{}' learned for robot type {} (release names and units)\n",
-                     settings_.learned_set, settings_.robot_type) +
-         parameter_lines(space.names(), x);
+  return walk_set_params("go-to-target", settings_.learned_set, settings_.robot_type, space, x);
 }
 
 std::unique_ptr<GoToTargetTask> make_go_to_target_task(const opt::TaskFile& file) {
-  const std::string origin = file.path.string();
-  GoToTargetSettings settings = GoToTargetSettings::from_toml(file.settings, origin);
-  try {
+  GoToTargetSettings settings = GoToTargetSettings::from_toml(file.settings, file.path.string());
+  return built_for_file(file, "go-to-target", [&] {
     return std::make_unique<GoToTargetTask>(std::move(settings), file.space.names(), file.space.initial());
-  } catch (const opt::OptError& e) {
-    throw opt::OptError(origin + ": " + e.what());
-  } catch (const std::exception& e) {
-    throw opt::OptError(origin + ": go-to-target: " + e.what());
-  }
+  });
 }
 
 }  // namespace kicklab::tasks

@@ -33,6 +33,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "opt/task_file.hpp"
@@ -109,5 +110,12 @@ std::unique_ptr<GoToTargetTask> make_go_to_target_task(const opt::TaskFile& file
 void check_walk_candidate(const std::string& task, int robot_type, const std::filesystem::path& data_dir,
                           const std::string& learned_set, const std::string& layer,
                           const std::vector<std::string>& walk_sets);
+// A walk task's candidate as the walk layer of its learned set: "name = value" lines of the space's names
+// (std::invalid_argument for an x of another size).
+std::string walk_candidate_layer(std::string_view task, const std::vector<std::string>& names,
+                                 const std::vector<double>& x);
+// best.params of a walk task: the layer with a comment saying which set of which type it is.
+std::string walk_set_params(std::string_view task, const std::string& set, int robot_type,
+                            const opt::SearchSpace& space, const std::vector<double>& x);
 
 }  // namespace kicklab::tasks

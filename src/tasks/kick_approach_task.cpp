@@ -328,15 +328,10 @@ std::string KickApproachTask::format_params(const opt::SearchSpace& space, const
 }
 
 std::unique_ptr<OptimizationTask> make_kick_approach_task(const opt::TaskFile& file) {
-  const std::string origin = file.path.string();
-  KickApproachSettings settings = KickApproachSettings::from_toml(file.settings, origin);
-  try {
+  KickApproachSettings settings = KickApproachSettings::from_toml(file.settings, file.path.string());
+  return built_for_file(file, "kick-approach", [&] {
     return std::make_unique<KickApproachTask>(std::move(settings), file.space.names());
-  } catch (const opt::OptError& e) {
-    throw opt::OptError(origin + ": " + e.what());
-  } catch (const std::exception& e) {
-    throw opt::OptError(origin + ": kick-approach: " + e.what());
-  }
+  });
 }
 
 }  // namespace kicklab::tasks

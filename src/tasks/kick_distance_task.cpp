@@ -338,15 +338,10 @@ std::string KickDistanceTask::format_params(const opt::SearchSpace& space, const
 }
 
 std::unique_ptr<KickDistanceTask> make_kick_distance_task(const opt::TaskFile& file) {
-  const std::string origin = file.path.string();
-  KickDistanceSettings settings = KickDistanceSettings::from_toml(file.settings, origin);
-  try {
+  KickDistanceSettings settings = KickDistanceSettings::from_toml(file.settings, file.path.string());
+  return built_for_file(file, "kick-distance", [&] {
     return std::make_unique<KickDistanceTask>(std::move(settings), file.space.names());
-  } catch (const opt::OptError& e) {
-    throw opt::OptError(origin + ": " + e.what());
-  } catch (const std::exception& e) {
-    throw opt::OptError(origin + ": kick-distance: " + e.what());
-  }
+  });
 }
 
 }  // namespace kicklab::tasks

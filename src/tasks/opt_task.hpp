@@ -29,6 +29,19 @@ class OptimizationTask {
 // parameter layer a task hands its agent and writes to best.params.
 std::string parameter_lines(const std::vector<std::string>& names, const std::vector<double>& x);
 
+// A task built for its task file: an OptError from `build` prefixed with the file, any other exception
+// with the file and the task's name (the make_*_task functions' errors).
+template <class Build>
+auto built_for_file(const opt::TaskFile& file, std::string_view task, Build build) -> decltype(build()) {
+  try {
+    return build();
+  } catch (const opt::OptError& e) {
+    throw opt::OptError(file.path.string() + ": " + e.what());
+  } catch (const std::exception& e) {
+    throw opt::OptError(file.path.string() + ": " + std::string(task) + ": " + e.what());
+  }
+}
+
 // The registered task names (`kicklab optimize --list`).
 std::vector<std::string> optimization_task_names();
 // The task a task file names, set up from its [settings] (OptError naming the file for an unknown task
