@@ -280,8 +280,9 @@ TEST(ViewerServer, VanishedAndSlowPagesAreDroppedWithoutHoldingUpPublish) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   reader.join();
-  EXPECT_LT(slowest,
-            0.25);  // publish() only hands the message over (blocking on the stalled page would hang)
+  // publish() only hands the message over: blocking on the stalled page (which never reads) would hold it
+  // for good. The bound is loose on purpose: a loaded 2-core CI machine once took 0.65 s over one publish.
+  EXPECT_LT(slowest, 5.0);
   ASSERT_EQ(heads.size(), 200u);
   EXPECT_EQ(heads[0], "(RSG 0 1)");
   for (int k = 1; k < 200; ++k) ASSERT_EQ(heads[k], "(RDS " + std::to_string(k) + ")");
