@@ -18,7 +18,7 @@ DriveBallSettings DriveBallSettings::from_toml(const toml::table& t, const std::
   using namespace settings;
   check_keys(t,
              {"robot_type", "learned_set", "walk_sets", "duration_s", "ball_x", "ball_y", "target_x", "target_y",
-              "start_distance_m", "settle_time_s", "fall_penalty_m", "noise"},
+              "start_distance_m", "settle_time_s", "fall_penalty_m", "noise", "held_layers"},
              "drive-ball-to-goal", origin);
   DriveBallSettings s;
   s.robot_type = settings::robot_type(t, origin);
@@ -28,6 +28,7 @@ DriveBallSettings DriveBallSettings::from_toml(const toml::table& t, const std::
     throw opt::OptError(origin + ": settings.walk_sets must include the learned set '" + s.learned_set +
                         "' (else the candidate is never walked)");
   }
+  s.held_layers = settings::held_layers(t, s.walk_sets, s.learned_set, origin);
   s.duration_s = at_least(t, "duration_s", 1.0, origin);
   s.ball = Eigen::Vector2d(number(t, "ball_x", origin), number(t, "ball_y", origin));
   s.target = Eigen::Vector2d(number(t, "target_x", origin), number(t, "target_y", origin));
@@ -52,8 +53,9 @@ DriveBallStart drive_ball_start(const DriveBallSettings& s, std::uint64_t seed) 
 DriveBallTask::DriveBallTask(DriveBallSettings settings, std::vector<std::string> parameters,
                              const std::vector<double>& initial, std::filesystem::path data_dir)
     : settings_(std::move(settings)), parameters_(std::move(parameters)), data_dir_(std::move(data_dir)) {
-  check_walk_candidate("drive-ball-to-goal", settings_.robot_type, data_dir_, settings_.learned_set,
-                       walk_layer(initial), settings_.walk_sets);
+  check_walk_candidate("drive-ball-to-goal", settings_.robot_type, data_dir_,
+                       walk_task_layers(settings_.held_layers, settings_.learned_set, walk_layer(initial)),
+                       settings_.walk_sets);
 }
 
 std::string DriveBallTask::walk_layer(const std::vector<double>& x) const {
@@ -75,7 +77,7 @@ DriveBallResult DriveBallTask::run(const std::vector<double>& x, std::uint64_t s
   run.stop_after_fall = true;
   run.ball = s.ball;
   run.data_dir = data_dir_;
-  run.walk_set_layers = {{s.learned_set, walk_layer(x)}};
+  run.walk_set_layers = walk_task_layers(s.held_layers, s.learned_set, walk_layer(x));
   const agent::Parameters params = behavior_parameters(s.robot_type, data_dir_);
   const std::vector<std::string> sets = s.walk_sets;
   const Eigen::Vector2d target = s.target;

@@ -13,11 +13,12 @@
 //
 // [settings] (every key required, unknown keys are OptErrors naming the file): robot_type, learned_set,
 // walk_sets, duration_s, ball_x, ball_y, target_x, target_y, start_distance_m ([min, max]), settle_time_s,
-// fall_penalty_m, noise.
+// fall_penalty_m, noise; optional: held_layers (as go_to_target_task.hpp's).
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,6 +33,7 @@ struct DriveBallSettings {
   int robot_type = 0;
   std::string learned_set = "positioning";
   std::vector<std::string> walk_sets;
+  std::map<std::string, std::string> held_layers;  // held set -> its layer (an earlier stage's result)
   double duration_s = 0.0;
   Eigen::Vector2d ball = Eigen::Vector2d::Zero(), target = Eigen::Vector2d::Zero();
   std::array<double, 2> start_distance_m{};

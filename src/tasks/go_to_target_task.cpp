@@ -64,7 +64,7 @@ GoToTargetSettings GoToTargetSettings::from_toml(const toml::table& t, const std
              {"robot_type", "learned_set", "walk_sets", "duration_s", "start_x", "start_y", "start_spread_m",
               "heading_spread_deg", "settle_time_s", "half_length", "half_width", "quick_probability",
               "long_probability", "quick_leg_s", "long_leg_s", "stop_s", "quick_distance_m", "long_distance_m",
-              "stop_grace_s", "stop_weight", "fall_penalty_m", "noise"},
+              "stop_grace_s", "stop_weight", "fall_penalty_m", "noise", "held_layers"},
              "go-to-target", origin);
   GoToTargetSettings s;
   s.robot_type = settings::robot_type(t, origin);
@@ -74,6 +74,7 @@ GoToTargetSettings GoToTargetSettings::from_toml(const toml::table& t, const std
     throw opt::OptError(origin + ": settings.walk_sets must include the learned set '" + s.learned_set +
                         "' (else the candidate is never walked)");
   }
+  s.held_layers = settings::held_layers(t, s.walk_sets, s.learned_set, origin);
   s.duration_s = at_least(t, "duration_s", 1.0, origin);
   s.start_x = number(t, "start_x", origin);
   s.start_y = number(t, "start_y", origin);
@@ -162,15 +163,23 @@ GoToTargetResult score_target_course(const GoToTargetSettings& s, std::vector<Co
 GoToTargetTask::GoToTargetTask(GoToTargetSettings settings, std::vector<std::string> parameters,
                                const std::vector<double>& initial, std::filesystem::path data_dir)
     : settings_(std::move(settings)), parameters_(std::move(parameters)), data_dir_(std::move(data_dir)) {
-  check_walk_candidate("go-to-target", settings_.robot_type, data_dir_, settings_.learned_set, walk_layer(initial),
+  check_walk_candidate("go-to-target", settings_.robot_type, data_dir_,
+                       walk_task_layers(settings_.held_layers, settings_.learned_set, walk_layer(initial)),
                        settings_.walk_sets);
 }
 
+std::map<std::string, std::string> walk_task_layers(const std::map<std::string, std::string>& held_layers,
+                                                    const std::string& learned_set, const std::string& layer) {
+  std::map<std::string, std::string> layers = held_layers;
+  layers[learned_set] = layer;
+  return layers;
+}
+
 void check_walk_candidate(const std::string& task, int robot_type, const std::filesystem::path& data_dir,
-                          const std::string& learned_set, const std::string& layer,
+                          const std::map<std::string, std::string>& layers,
                           const std::vector<std::string>& walk_sets) {
   try {
-    const agent::walk::WalkSets sets = agent::walk::load_walk_sets(robot_type, data_dir, {}, {{learned_set, layer}});
+    const agent::walk::WalkSets sets = agent::walk::load_walk_sets(robot_type, data_dir, {}, layers);
     for (const std::string& set : walk_sets) {
       if (!sets.contains(set)) throw opt::OptError(task + ": settings.walk_sets names '" + set + "', not a walk set");
     }
@@ -213,7 +222,7 @@ GoToTargetResult GoToTargetTask::run(const std::vector<double>& x, std::uint64_t
   run.heading_spread_deg = s.heading_spread_deg;
   run.stop_after_fall = true;
   run.data_dir = data_dir_;
-  run.walk_set_layers = {{s.learned_set, walk_layer(x)}};
+  run.walk_set_layers = walk_task_layers(s.held_layers, s.learned_set, walk_layer(x));
   const agent::Parameters params = behavior_parameters(s.robot_type, data_dir_);
   const std::vector<std::string> sets = s.walk_sets;
   run.task = [&params, sets, legs]() -> std::unique_ptr<agent::Behavior> {

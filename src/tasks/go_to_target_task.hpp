@@ -26,11 +26,13 @@
 //   robot_type, learned_set, walk_sets (array of set names), duration_s, start_x, start_y, start_spread_m,
 //   heading_spread_deg, settle_time_s, half_length, half_width, quick_probability, long_probability (the
 //   rest: stops), quick_leg_s, long_leg_s, stop_s, quick_distance_m, long_distance_m (each [min, max]),
-//   stop_grace_s, stop_weight, fall_penalty_m, noise (bool).
+//   stop_grace_s, stop_weight, fall_penalty_m, noise (bool); optional: held_layers (set name -> TOML text
+//   layered last on that held set, task_settings.hpp: what `experiment walk-progression` holds fixed).
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -46,6 +48,7 @@ struct GoToTargetSettings {
   int robot_type = 0;
   std::string learned_set = "initial";
   std::vector<std::string> walk_sets = {"initial"};
+  std::map<std::string, std::string> held_layers;  // held set -> its layer (an earlier stage's result)
   double duration_s = 0.0;
   double start_x = 0.0, start_y = 0.0, start_spread_m = 0.0, heading_spread_deg = 0.0;
   double settle_time_s = 0.0;
@@ -105,10 +108,13 @@ class GoToTargetTask : public OptimizationTask {
 
 std::unique_ptr<GoToTargetTask> make_go_to_target_task(const opt::TaskFile& file);
 
-// The walk sets of a type loaded once with `layer` on `learned_set`, and every name of `walk_sets` a set:
+// The walk layers of a candidate: the held sets' layers and `layer` on `learned_set`.
+std::map<std::string, std::string> walk_task_layers(const std::map<std::string, std::string>& held_layers,
+                                                    const std::string& learned_set, const std::string& layer);
+// The walk sets of a type loaded once with `layers` (walk_task_layers), and every name of `walk_sets` a set:
 // a walk task's candidate checked before its first trial. OptError ("<task>: ...") otherwise.
 void check_walk_candidate(const std::string& task, int robot_type, const std::filesystem::path& data_dir,
-                          const std::string& learned_set, const std::string& layer,
+                          const std::map<std::string, std::string>& layers,
                           const std::vector<std::string>& walk_sets);
 // A walk task's candidate as the walk layer of its learned set: "name = value" lines of the space's names
 // (std::invalid_argument for an x of another size).

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace kicklab::tasks::settings {
@@ -86,6 +87,33 @@ std::array<double, 2> range(const toml::table& t, const std::string& key, const 
     throw opt::OptError(where(n, origin) + ": settings." + key + " must be [min, max] with 0 < min <= max");
   }
   return r;
+}
+
+std::map<std::string, std::string> held_layers(const toml::table& t, const std::vector<std::string>& walk_sets,
+                                               const std::string& learned_set, const std::string& origin) {
+  std::map<std::string, std::string> layers;
+  const toml::node* n = t.get("held_layers");
+  if (n == nullptr) return layers;
+  const toml::table* table = n->as_table();
+  if (table == nullptr) {
+    throw opt::OptError(where(*n, origin) + ": settings.held_layers must be a table of set name = TOML text");
+  }
+  for (const auto& [key, value] : *table) {
+    const std::string set(key.str());
+    if (!value.is_string()) {
+      throw opt::OptError(where(value, origin) + ": settings.held_layers." + set + " must be a string (TOML text)");
+    }
+    if (set == learned_set) {
+      throw opt::OptError(where(value, origin) + ": settings.held_layers names the learned set '" + set +
+                          "' (its values are the searched parameters)");
+    }
+    if (std::find(walk_sets.begin(), walk_sets.end(), set) == walk_sets.end()) {
+      throw opt::OptError(where(value, origin) + ": settings.held_layers names '" + set +
+                          "', not one of settings.walk_sets");
+    }
+    layers[set] = *value.value<std::string>();
+  }
+  return layers;
 }
 
 }  // namespace kicklab::tasks::settings

@@ -2,6 +2,7 @@
 // Reading a task file's [settings] for the walk tasks: each value checked, an error an OptError naming the
 // file (and the line where toml++ knows it) and the key.
 #include <array>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -22,5 +23,13 @@ std::string text(const toml::table& t, const std::string& key, const std::string
 std::vector<std::string> texts(const toml::table& t, const std::string& key, const std::string& origin);  // non-empty
 // [min, max] with 0 < min <= max.
 std::array<double, 2> range(const toml::table& t, const std::string& key, const std::string& origin);
+// The optional settings.held_layers of a walk task: set name -> TOML text layered last on that held set
+// (the sets an earlier stage of walk-progression learned), e.g.
+//   [settings.held_layers]
+//   initial = """max_step_size_x = 180.0 ..."""
+// Each name must be one of `walk_sets` and not the learned set (its values are the searched ones); the
+// text is checked where the sets are loaded. Empty when the key is absent.
+std::map<std::string, std::string> held_layers(const toml::table& t, const std::vector<std::string>& walk_sets,
+                                               const std::string& learned_set, const std::string& origin);
 
 }  // namespace kicklab::tasks::settings

@@ -134,6 +134,18 @@ TEST(GoToTargetTask, BadSettingsNameTheFile) {
   expect_error(replaced(text, "stop_s = [1.0, 2.0]", "stop_s = [2.0, 1.0]"), "stop_s");
   expect_error(replaced(text, "quick_probability = 0.45", "quick_probability = 0.75"), "quick_probability");
   expect_error(replaced(text, "name = \"step_height\"", "name = \"step_hieght\""), "step_hieght");
+  // held_layers: only held sets of walk_sets, TOML text the walk loads.
+  expect_error(replaced(text, "noise = true", "noise = true\nheld_layers = 3"), "held_layers must be a table");
+  expect_error(replaced(text, "noise = true", "noise = true\nheld_layers = { initial = \"x = 1\" }"),
+               "learned set 'initial'");
+  const std::string sprint_text = read_text(std::filesystem::path(KICKLAB_DATA_DIR) / "opt/tasks/sprint.toml");
+  expect_error(replaced(sprint_text, "noise = true", "noise = true\nheld_layers = { positioning = \"x = 1\" }"),
+               "'positioning', not one of settings.walk_sets");
+  expect_error(replaced(sprint_text, "noise = true", "noise = true\nheld_layers = { initial = 7 }"),
+               "held_layers.initial must be a string");
+  expect_error(replaced(sprint_text, "noise = true",
+                        "noise = true\nheld_layers = { initial = \"max_step_size_z = 3.0\" }"),
+               "max_step_size_z");
 }
 
 // The shipped walk on a 12 s course: it walks toward its targets (positive progress), does not fall, and
@@ -187,6 +199,19 @@ TEST(GoToTargetTask, SprintFileLearnsTheSprintSetWithTheOtherHeld) {
   EXPECT_FALSE(sprint.fell);
   EXPECT_GT(sprint.progress_m, 1.0);
   EXPECT_NE(short_sprint.progress_m, sprint.progress_m);
+
+  // A held layer (an earlier stage's goToTarget set) reaches the held set: with its steps cut to 60 mm the
+  // same sprint candidate walks the course's turns and short legs slower.
+  const std::string held = replaced(text, "noise = true",
+                                    "noise = true\nheld_layers = { initial = \"max_step_size_x = 60.0\\n"
+                                    "max_step_size_angle = 0.3\" }");
+  const opt::TaskFile held_file = opt::parse_task_file(held, path.string());
+  auto held_task = make_go_to_target_task(held_file);
+  EXPECT_EQ(held_task->settings().held_layers.size(), 1u);
+  x[step_x] = 128.0;
+  const GoToTargetResult slow_held = held_task->run(x, 3);
+  std::printf("sprint set with a 60 mm goToTarget set held: progress %.3f\n", slow_held.progress_m);
+  EXPECT_LT(slow_held.progress_m, sprint.progress_m - 0.3);
 }
 
 }  // namespace
