@@ -16,6 +16,10 @@ namespace kicklab::opt {
 
 // One trial: deterministic in (x, seed); may throw (a trial error is reported, not a crash of the run).
 using TrialFunction = std::function<TrialOutcome(const std::vector<double>& x, std::uint64_t seed)>;
+// A trial that also takes the evaluator's context (MpiEvaluator::set_context): workers that serve one task
+// after another (an experiment's stages) build each task from its context, e.g. the stage's task file.
+using ContextTrialFunction =
+    std::function<TrialOutcome(const std::string& context, const std::vector<double>& x, std::uint64_t seed)>;
 
 // The seed of trial `trial` of candidate `candidate_id` in a run seeded `run_seed` (splitmix64 of the three):
 // the same in every evaluator, so where a trial runs never changes its outcome.

@@ -17,7 +17,7 @@ namespace {
 TEST(TrialWire, DoublesCrossExactly) {
   const std::vector<double> awkward{0.1, -0.0, std::numeric_limits<double>::denorm_min(),
                                     std::numeric_limits<double>::max(), std::nextafter(1.0, 2.0), M_PI};
-  wire::TrialJob job{42, 0xfedcba9876543210ULL, awkward};
+  wire::TrialJob job{42, 0xfedcba9876543210ULL, awkward, ""};
   const wire::TrialJob back = wire::decode_job(wire::encode(job));
   EXPECT_EQ(back.ticket, 42u);
   EXPECT_EQ(back.seed, job.seed);
@@ -36,8 +36,25 @@ TEST(TrialWire, DoublesCrossExactly) {
   EXPECT_EQ(r.error, "it broke");
 }
 
+// A job's context (an experiment stage's task, sent to workers that serve several tasks) crosses whole, and
+// run_job hands it to a context trial.
+TEST(TrialWire, TheContextCrossesAndReachesTheTrial) {
+  wire::TrialJob job{5, 9, {1.5}, std::string("{\"task_text\": \"a = 1\\n\"}\0tail", 29)};
+  const wire::TrialJob back = wire::decode_job(wire::encode(job));
+  EXPECT_EQ(back.context, job.context);
+  EXPECT_EQ(back.x, job.x);
+  const wire::TrialReply r = wire::run_job(
+      ContextTrialFunction([](const std::string& context, const std::vector<double>& x, std::uint64_t seed) {
+        return TrialOutcome{static_cast<double>(context.size()) + x[0] + static_cast<double>(seed), true};
+      }),
+      back);
+  EXPECT_TRUE(r.ok);
+  EXPECT_DOUBLE_EQ(r.outcome.value, 29.0 + 1.5 + 9.0);
+  EXPECT_EQ(wire::decode_job(wire::encode(wire::TrialJob{1, 2, {3.0}, ""})).context, "");
+}
+
 TEST(TrialWire, ATruncatedMessageIsAnError) {
-  const std::string bytes = wire::encode(wire::TrialJob{1, 2, {3.0, 4.0}});
+  const std::string bytes = wire::encode(wire::TrialJob{1, 2, {3.0, 4.0}, ""});
   EXPECT_THROW(wire::decode_job(bytes.substr(0, bytes.size() - 1)), OptError);
   EXPECT_THROW(wire::decode_reply(bytes), OptError);  // a job is not a reply
 }

@@ -96,6 +96,14 @@ void MpiSession::abort(int exit_code) {
 }
 
 int run_mpi_worker(const TrialFunction& trial, const PoolSettings& settings) {
+  return run_mpi_worker(
+      ContextTrialFunction([trial](const std::string&, const std::vector<double>& x, std::uint64_t seed) {
+        return trial(x, seed);
+      }),
+      settings);
+}
+
+int run_mpi_worker(const ContextTrialFunction& trial, const PoolSettings& settings) {
   const std::string hello = encode_hello(static_cast<std::int64_t>(::getpid()), processor_name());
   if (MPI_Send(hello.data(), static_cast<int>(hello.size()), MPI_BYTE, root, tag_hello, MPI_COMM_WORLD) !=
       MPI_SUCCESS)
@@ -142,7 +150,8 @@ struct MpiEvaluator::State {
     MPI_Request send = MPI_REQUEST_NULL;
   };
 
-  TrialFunction trial;
+  ContextTrialFunction trial;
+  std::string context;
   PoolSettings settings;
   int size = 1;
   std::string host;
@@ -237,6 +246,7 @@ struct MpiEvaluator::State {
       if (k.send != MPI_REQUEST_NULL) MPI_Wait(&k.send, MPI_STATUS_IGNORE);
       wire::TrialJob job;
       const std::size_t index = book.start_next(r, ++next_ticket, job);
+      job.context = context;
       k.outbox = wire::encode(job);
       if (MPI_Isend(k.outbox.data(), static_cast<int>(k.outbox.size()), MPI_BYTE, r, tag_job, MPI_COMM_WORLD,
                     &k.send) != MPI_SUCCESS) {
@@ -254,7 +264,14 @@ struct MpiEvaluator::State {
   }
 };
 
-MpiEvaluator::MpiEvaluator(TrialFunction trial, PoolSettings settings) : state_(std::make_unique<State>()) {
+MpiEvaluator::MpiEvaluator(TrialFunction trial, PoolSettings settings)
+    : MpiEvaluator(ContextTrialFunction([trial = std::move(trial)](const std::string&, const std::vector<double>& x,
+                                                                   std::uint64_t seed) { return trial(x, seed); }),
+                   settings) {}
+
+void MpiEvaluator::set_context(std::string context) { state_->context = std::move(context); }
+
+MpiEvaluator::MpiEvaluator(ContextTrialFunction trial, PoolSettings settings) : state_(std::make_unique<State>()) {
   if (settings.max_attempts < 1) throw OptError("MPI evaluator: max_attempts must be >= 1");
   State& s = *state_;
   s.trial = std::move(trial);
@@ -265,7 +282,11 @@ MpiEvaluator::MpiEvaluator(TrialFunction trial, PoolSettings settings) : state_(
   if (rank != root) throw OptError("MPI evaluator: only rank 0 evaluates; ranks > 0 call run_mpi_worker");
   s.host = processor_name();
   s.ranks.resize(static_cast<std::size_t>(s.size));
-  if (s.size == 1) s.single = std::make_unique<InlineEvaluator>(s.trial);
+  if (s.size == 1) {
+    State* state = &s;  // owned by state_: lives as long as the inline evaluator
+    s.single = std::make_unique<InlineEvaluator>(
+        [state](const std::vector<double>& x, std::uint64_t seed) { return state->trial(state->context, x, seed); });
+  }
 }
 
 MpiEvaluator::~MpiEvaluator() {

@@ -60,10 +60,15 @@ class MpiSession {
 
 // Ranks > 0: runs the trials rank 0 sends until its stop message; returns the process exit code.
 int run_mpi_worker(const TrialFunction& trial, const PoolSettings& settings = {});
+// The same for trials of the evaluator's context (each job carries it: MpiEvaluator::set_context).
+int run_mpi_worker(const ContextTrialFunction& trial, const PoolSettings& settings = {});
 
 class MpiEvaluator : public Evaluator {
  public:
   explicit MpiEvaluator(TrialFunction trial, PoolSettings settings = {});
+  // Workers that run trials of a context (run_mpi_worker with a ContextTrialFunction); with a single rank the
+  // trials run inline with the current context.
+  explicit MpiEvaluator(ContextTrialFunction trial, PoolSettings settings = {});
   ~MpiEvaluator() override;  // sends the stop message to every rank we did not kill
   MpiEvaluator(const MpiEvaluator&) = delete;
   MpiEvaluator& operator=(const MpiEvaluator&) = delete;
@@ -72,6 +77,9 @@ class MpiEvaluator : public Evaluator {
                                       const std::atomic<bool>* stop = nullptr) override;
   // Worker ranks (size - 1), or 1 with a single rank (trials inline).
   int workers() const override;
+  // Sent with every job from now on: the task the trials are of (an experiment's stage). Workers build a
+  // task once per context; the batches already evaluated are unaffected.
+  void set_context(std::string context);
 
   int dead_ranks() const;
   // Ranks marked dead that may still be running (not on this host, so not killed).

@@ -75,6 +75,7 @@ std::string encode(const TrialJob& job) {
   w.put(job.seed);
   w.put(static_cast<std::uint32_t>(job.x.size()));
   for (double v : job.x) w.put(v);
+  w.put_string(job.context);
   return w.take();
 }
 
@@ -100,6 +101,7 @@ TrialJob decode_job(std::string_view bytes) {
   if (n > bytes.size() / sizeof(double)) throw OptError("evaluator message: truncated");
   job.x.resize(n);
   for (auto& v : job.x) v = r.get<double>();
+  job.context = r.get_string();
   r.expect_end();
   return job;
 }
@@ -119,11 +121,16 @@ TrialReply decode_reply(std::string_view bytes) {
 }
 
 TrialReply run_job(const TrialFunction& trial, const TrialJob& job) {
+  return run_job([&trial](const std::string&, const std::vector<double>& x, std::uint64_t seed) { return trial(x, seed); },
+                 job);
+}
+
+TrialReply run_job(const ContextTrialFunction& trial, const TrialJob& job) {
   TrialReply reply;
   reply.ticket = job.ticket;
   const auto start = std::chrono::steady_clock::now();
   try {
-    reply.outcome = trial(job.x, job.seed);
+    reply.outcome = trial(job.context, job.x, job.seed);
   } catch (const std::exception& e) {
     reply.ok = false;
     reply.error = e.what();

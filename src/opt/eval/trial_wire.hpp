@@ -16,6 +16,7 @@ struct TrialJob {
   std::uint64_t ticket = 0;  // unique per dispatch: a reply whose ticket is not the one expected is stale
   std::uint64_t seed = 0;
   std::vector<double> x;
+  std::string context;       // the evaluator's context ("" none): which task a multi-task worker runs
 };
 
 struct TrialReply {
@@ -34,5 +35,6 @@ TrialReply decode_reply(std::string_view bytes);
 
 // Runs the trial of `job` with `trial`, timing it; an exception becomes a reply with ok = false.
 TrialReply run_job(const TrialFunction& trial, const TrialJob& job);
+TrialReply run_job(const ContextTrialFunction& trial, const TrialJob& job);
 
 }  // namespace kicklab::opt::wire
