@@ -113,15 +113,6 @@ std::string command_line() {
   return line;
 }
 
-std::string timestamp() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&now, &tm);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y%m%d-%H%M%S", &tm);
-  return buffer;
-}
-
 // The trial function every worker runs: the task's trial, behind the test hook above.
 opt::TrialFunction trial_function(opt::TrialFunction task_trial, std::uint64_t run_seed) {
   std::optional<std::uint64_t> kill_seed;
@@ -224,7 +215,7 @@ int run_optimize(const OptimizeArgs& a) {
   } else {
     const std::string subset = run.search.subset.empty() ? "" : "-" + run.search.subset;
     config.folder = a.out.empty() ? fs::path("runs") / fmt::format("{}{}-{}-{}-s{}", file.task, subset, optimizer_name,
-                                                                    timestamp(), config.seed)
+                                                                    opt::run_folder::timestamp(), config.seed)
                                   : fs::path(a.out);
   }
   std::unique_ptr<opt::Optimizer>& optimizer = run.optimizer;

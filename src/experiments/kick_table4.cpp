@@ -13,7 +13,6 @@
 #include <thread>
 
 #include "experiments/task_run.hpp"
-#include "opt/eval/local_pool.hpp"
 #include "opt/plot/history.hpp"
 #include "opt/plot/plot.hpp"
 #include "opt/run/run_folder.hpp"
@@ -39,15 +38,6 @@ constexpr std::uint64_t kTestSeedSalt = 0x7e57'6b69'636bULL;
 constexpr long kFirstIterations = 100;
 constexpr long kLastIterations = 200;
 
-std::string timestamp() {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&now, &tm);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y%m%d-%H%M%S", &tm);
-  return buffer;
-}
-
 std::string number(double v) { return std::isfinite(v) ? fmt::format("{:.3f}", v) : "nan"; }
 
 // The values of `names` from a name -> value map (a run's params).
@@ -62,14 +52,6 @@ std::vector<double> in_order(const opt::SearchSpace& space, const std::map<std::
   return x;
 }
 
-bool finished(const fs::path& folder, long iterations) {
-  if (!fs::exists(folder / "summary.json")) return false;
-  const nlohmann::json s = opt::run_folder::read_json(folder / "summary.json");
-  const std::string stopped = s.value("stopped", "");
-  if (stopped == "interrupted") return false;
-  return stopped == "done" || s.value("evaluations", 0L) >= iterations;
-}
-
 struct ClassOutcome {
   std::vector<double> best_full;
   long iterations = 0;
@@ -80,49 +62,25 @@ struct ClassOutcome {
 // One class's optimization in folder/<name>: new, resumed, or (finished before) read back.
 ClassOutcome optimize_class(const KickTable4Options& o, const fs::path& task_file, const ClassPlan& plan,
                             const fs::path& folder, int jobs, const std::atomic<bool>& stop) {
-  const fs::path run_folder = folder / plan.name;
+  StageRequest stage;
+  stage.folder = folder / plan.name;
+  stage.request.seed = o.seed;
+  stage.request.task_file = task_file;
+  stage.request.subset = plan.name;
+  stage.request.trials = o.trials;
+  if (plan.from != nullptr) stage.request.from = folder / plan.from;
+  stage.max_evaluations = o.iterations;
+  stage.jobs = jobs;
+  stage.label = plan.name;
+  stage.command_line = o.command_line + "  # class " + plan.name;
+  stage.progress = o.progress;
+  const StageOutcome outcome = run_stage(stage, stop);
   ClassOutcome out;
-  if (!finished(run_folder, o.iterations)) {
-    TaskRunRequest request;
-    request.seed = o.seed;
-    const bool resume = fs::exists(run_folder / "checkpoint.json");
-    if (resume) {
-      request.resume = run_folder;
-    } else {
-      request.task_file = task_file;
-      request.subset = plan.name;
-      request.trials = o.trials;
-      if (plan.from != nullptr) request.from = folder / plan.from;
-    }
-    PreparedRun run = prepare_task_run(request);
-    if (!resume) write_run_files(run, run_folder);
-    opt::LocalPoolEvaluator evaluator(run.trial(), jobs);
-    opt::RunConfig config;
-    config.folder = run_folder;
-    config.seed = run.seed;
-    config.max_evaluations = o.iterations;
-    config.resume = resume;
-    config.command_line = o.command_line + "  # class " + plan.name;
-    config.progress = o.progress;
-    config.label = plan.name;
-    config.subspace = &run.search;
-    const opt::RunSummary summary =
-        opt::run_optimization(*run.optimizer, evaluator, run.search.searched, config, run.params_writer(), stop);
-    if (summary.stopped == "interrupted") {
-      out.interrupted = true;
-      return out;
-    }
-    try {
-      opt::plot_run(run_folder, std::nullopt, false, opt::PlotOptions{});
-    } catch (const opt::OptError&) {
-      // a run too short for a scatter still has its numbers
-    }
-  }
-  const opt::TaskFile file = opt::load_task_file(run_folder / "task.toml");
-  const nlohmann::json summary = opt::run_folder::read_json(run_folder / "summary.json");
-  out.best_full = in_order(file.space, opt::read_run_params(run_folder), (run_folder / "summary.json").string());
-  out.iterations = summary.value("evaluations", 0L);
-  out.trials = file.trials;
+  out.interrupted = outcome.interrupted;
+  if (out.interrupted) return out;
+  out.best_full = in_order(outcome.file.space, outcome.params, (stage.folder / "summary.json").string());
+  out.iterations = outcome.evaluations;
+  out.trials = outcome.trials;
   return out;
 }
 
@@ -346,7 +304,7 @@ KickTable4Result run_kick_table4(const KickTable4Options& o, const std::atomic<b
   // Built before any fork: the test-kick workers inherit it (and its simulator) as the pool's do theirs.
   const std::shared_ptr<tasks::KickDistanceTask> kick_task = make_kick_task(file);
 
-  result.folder = o.out.empty() ? fs::path("runs") / fmt::format("kick-table4-{}-s{}", timestamp(), o.seed) : o.out;
+  result.folder = o.out.empty() ? fs::path("runs") / fmt::format("kick-table4-{}-s{}", opt::run_folder::timestamp(), o.seed) : o.out;
   std::error_code ec;
   fs::create_directories(result.folder, ec);
   if (ec) throw opt::OptError(result.folder.string() + ": cannot create (" + ec.message() + ")");

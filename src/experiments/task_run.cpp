@@ -3,10 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "opt/eval/local_pool.hpp"
+#include "opt/plot/plot.hpp"
 #include "opt/run/factory.hpp"
 #include "opt/run/run_folder.hpp"
 
@@ -45,29 +50,67 @@ fs::path resolve_task_file(const std::string& name_or_path) {
                       " (known: " + known + ")");
 }
 
-std::string replace_top_level(const std::string& text, const std::string& origin,
-                              const std::vector<std::pair<std::string, std::string>>& key_values) {
-  const toml::table root = toml::parse(text, origin);
+namespace {
+
+// `text` with the given key lines of `table` (the root for top_level) replaced or inserted.
+std::string replace_keys(const std::string& text, const std::string& origin, const std::string& table,
+                         const std::vector<std::pair<std::string, std::string>>& key_values) {
+  toml::table root;
+  try {
+    root = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    throw opt::OptError(origin + ": " + std::string(e.description()));
+  }
+  const toml::table* where = &root;
+  long insert_after = 0;  // 0: before the first line
+  if (!table.empty()) {
+    where = root[table].as_table();
+    if (where == nullptr) throw opt::OptError(origin + ": no [" + table + "] table");
+    insert_after = static_cast<long>(where->source().begin.line);
+  }
   std::map<long, std::string> replaced;
-  std::string prepended;
+  std::map<long, long> span_end;  // a replaced value's first line -> its last line
+  std::string inserted;
   for (const auto& [key, value] : key_values) {
     const std::string line = fmt::format("{} = {}", key, value);
-    const toml::node* node = root.get(key);
+    const toml::node* node = where->get(key);
     if (node == nullptr) {
-      prepended += line + "\n";
+      inserted += line + "\n";
     } else {
-      replaced[static_cast<long>(node->source().begin.line)] = line;
+      const long first = static_cast<long>(node->source().begin.line);
+      replaced[first] = line;
+      span_end[first] = std::max(first, static_cast<long>(node->source().end.line));
     }
   }
   std::istringstream in(text);
-  std::string out = prepended;
+  std::string out = insert_after == 0 ? inserted : "";
   long n = 0;
+  long skip_to = 0;
   for (std::string line; std::getline(in, line);) {
     ++n;
+    if (n <= skip_to) continue;
     const auto it = replaced.find(n);
-    out += (it == replaced.end() ? line : it->second) + "\n";
+    if (it != replaced.end()) {
+      out += it->second + "\n";
+      skip_to = span_end[n];
+    } else {
+      out += line + "\n";
+    }
+    if (n == insert_after) out += inserted;
   }
   return out;
+}
+
+}  // namespace
+
+std::string replace_top_level(const std::string& text, const std::string& origin,
+                              const std::vector<std::pair<std::string, std::string>>& key_values) {
+  return replace_keys(text, origin, "", key_values);
+}
+
+std::string replace_in_table(const std::string& text, const std::string& origin, const std::string& table,
+                             const std::vector<std::pair<std::string, std::string>>& key_values) {
+  return replace_keys(text, origin, table, key_values);
 }
 
 opt::TrialFunction PreparedRun::trial() const {
@@ -109,8 +152,8 @@ PreparedRun prepare_task_run(const TaskRunRequest& request) {
       initial_origin = origin;
     }
   } else {
-    run.text = opt::run_folder::read_text(request.task_file);
-    run.file = opt::load_task_file(request.task_file);
+    run.text = request.task_text.empty() ? opt::run_folder::read_text(request.task_file) : request.task_text;
+    run.file = opt::parse_task_file(run.text, request.task_file.string());
     run.trials = request.trials > 0 ? request.trials : run.file.trials;
     if (!request.from.empty()) {
       initial = opt::read_run_params(request.from);
@@ -119,6 +162,9 @@ PreparedRun prepare_task_run(const TaskRunRequest& request) {
     }
   }
   if (!initial.empty()) run.file.space = opt::with_initial(run.file.space, initial, initial_origin);
+  if (!request.initial.empty() && request.resume.empty()) {
+    run.file.space = opt::with_initial(run.file.space, request.initial, request.initial_origin);
+  }
   run.search = opt::make_subspace(run.file, run.file.space, subset);
   run.optimizer_name = request.optimizer.empty() ? run.file.optimizer : request.optimizer;
   run.task = tasks::make_optimization_task(run.file);
@@ -143,6 +189,99 @@ void write_run_files(const PreparedRun& run, const fs::path& folder) {
   const std::string text = lines.empty() ? run.text : replace_top_level(run.text, run.file.path.string(), lines);
   opt::run_folder::write_atomically(folder / "task.toml", text);
   opt::write_search_record(folder, run.record());
+}
+
+bool stage_finished(const fs::path& folder, long max_evaluations) {
+  if (!fs::exists(folder / "summary.json")) return false;
+  const nlohmann::json s = opt::run_folder::read_json(folder / "summary.json");
+  const std::string stopped = s.value("stopped", "");
+  if (stopped == "interrupted") return false;
+  return stopped == "done" || stopped == "budget" || (max_evaluations > 0 && s.value("evaluations", 0L) >= max_evaluations);
+}
+
+StageOutcome run_stage(const StageRequest& stage, const std::atomic<bool>& stop) {
+  StageOutcome out;
+  if (!stage_finished(stage.folder, stage.max_evaluations)) {
+    TaskRunRequest request = stage.request;
+    const bool resume = fs::exists(stage.folder / "checkpoint.json");
+    if (resume) request.resume = stage.folder;
+    PreparedRun run = prepare_task_run(request);
+    if (!resume) write_run_files(run, stage.folder);
+    std::optional<opt::LocalPoolEvaluator> local;
+    opt::Evaluator* evaluator = stage.evaluator;
+    if (evaluator == nullptr) {
+      evaluator = &local.emplace(run.trial(), stage.jobs);
+    } else if (stage.set_context) {
+      stage.set_context(stage_context(stage.folder));
+    }
+    opt::RunConfig config;
+    config.folder = stage.folder;
+    config.seed = run.seed;
+    config.max_evaluations = stage.max_evaluations;
+    config.budget_s = stage.budget_s;
+    config.resume = resume;
+    config.command_line = stage.command_line;
+    config.progress = stage.progress;
+    config.label = stage.label;
+    config.subspace = &run.search;
+    const opt::RunSummary summary =
+        opt::run_optimization(*run.optimizer, *evaluator, run.search.searched, config, run.params_writer(), stop);
+    if (summary.stopped == "interrupted") {
+      out.interrupted = true;
+      return out;
+    }
+    try {
+      opt::plot_run(stage.folder, std::nullopt, false, opt::PlotOptions{});
+    } catch (const opt::OptError&) {
+      // a run too short for a scatter still has its numbers
+    }
+  }
+  out.file = opt::load_task_file(stage.folder / "task.toml");
+  const nlohmann::json summary = opt::run_folder::read_json(stage.folder / "summary.json");
+  out.params = opt::read_run_params(stage.folder);
+  out.best_fitness = summary.value("best_fitness", std::nan(""));
+  out.evaluations = summary.value("evaluations", 0L);
+  out.stopped = summary.value("stopped", "");
+  out.trials = out.file.trials;
+  if (const auto record = opt::read_search_record(stage.folder)) out.trials = record->value("trials", out.trials);
+  return out;
+}
+
+std::string stage_context(const fs::path& folder) {
+  const nlohmann::json record = opt::run_folder::read_json(folder / "search.json");
+  return nlohmann::json{{"task_file", (folder / "task.toml").string()},
+                        {"task_text", opt::run_folder::read_text(folder / "task.toml")},
+                        {"search", record}}
+      .dump();
+}
+
+opt::ContextTrialFunction stage_trials() {
+  struct Cache {
+    std::string context;
+    opt::TrialFunction trial;
+  };
+  auto cache = std::make_shared<Cache>();
+  return [cache](const std::string& context, const std::vector<double>& x, std::uint64_t seed) {
+    if (!cache->trial || cache->context != context) {
+      cache->trial = nullptr;
+      TaskRunRequest request;
+      try {
+        const nlohmann::json j = nlohmann::json::parse(context);
+        request.task_file = j.at("task_file").get<std::string>();
+        request.task_text = j.at("task_text").get<std::string>();
+        const nlohmann::json& search = j.at("search");
+        request.subset = search.at("subset").get<std::string>();
+        request.trials = search.at("trials").get<int>();
+        for (const auto& [name, v] : search.at("initial").items()) request.initial[name] = v.get<double>();
+        request.initial_origin = request.task_file.string() + " (the stage's search.json)";
+      } catch (const nlohmann::json::exception& e) {
+        throw opt::OptError(std::string("stage context: ") + e.what());
+      }
+      cache->trial = prepare_task_run(request).trial();
+      cache->context = context;
+    }
+    return cache->trial(x, seed);
+  };
 }
 
 }  // namespace kicklab::experiments

@@ -3,8 +3,11 @@
 // read, the searched subset chosen (--class), initial values taken from a previous run (--from), the task
 // and the optimizer built, and the run folder's own files (task.toml, search.json) written, so that one
 // class of the kick experiment is the same run as `kicklab optimize kick-distance --class C1`.
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -28,9 +31,13 @@ std::vector<std::string> task_file_names();
 
 struct TaskRunRequest {
   std::filesystem::path task_file;      // a new run; empty with resume
+  std::string task_text;                // "" the task file's; else this text, named task_file in errors (an
+                                        // experiment's stage: the file with settings changed)
   std::filesystem::path resume;         // the folder of a run to continue; empty for a new run
   std::optional<std::string> subset;    // --class (nullopt: the file's `subset`, else every parameter)
   std::filesystem::path from;           // --from: a run folder or summary.json ("" none)
+  std::map<std::string, double> initial;  // initial values by name, after `from` (an experiment's choice)
+  std::string initial_origin;           // names `initial` in errors
   std::string optimizer;                // "" the file's
   int trials = 0;                       // 0 the file's
   std::uint64_t seed = 1;               // ignored on resume (the checkpoint's)
@@ -62,9 +69,54 @@ PreparedRun prepare_task_run(const TaskRunRequest& request);
 // run used) and search.json. Refuses a folder that already holds a run.
 void write_run_files(const PreparedRun& run, const std::filesystem::path& folder);
 
+// One optimization of an experiment (a class of kick-table4, a stage of walk-progression) in its own run
+// folder, as `kicklab optimize` runs it: new, resumed from the folder's checkpoint, or read back when it
+// finished before (stage_finished), so that an interrupted experiment continues where it stopped.
+struct StageRequest {
+  std::filesystem::path folder;
+  TaskRunRequest request;     // a new run's (the folder's checkpoint decides whether it resumes instead)
+  long max_evaluations = 0;   // 0: none
+  double budget_s = 0.0;      // wall seconds; 0: none
+  int jobs = 1;               // local worker processes
+  std::string label;          // the progress line's prefix
+  std::string command_line;
+  bool progress = true;
+  // An evaluator shared by the stages (MPI ranks serving a whole experiment) and how to tell it the stage's
+  // context (stage_context); nullptr: `jobs` local workers for this stage.
+  opt::Evaluator* evaluator = nullptr;
+  std::function<void(const std::string&)> set_context;
+};
+
+struct StageOutcome {
+  opt::TaskFile file;                    // the run's task.toml
+  std::map<std::string, double> params;  // the best, every parameter of the task by name
+  double best_fitness = 0.0;
+  long evaluations = 0;
+  int trials = 0;
+  std::string stopped;                   // the summary's ("done", "max-evaluations", "budget")
+  bool interrupted = false;              // stopped by the stop flag: nothing else is set
+};
+
+// The folder's summary says the run ended (not interrupted) by its optimizer, a budget, or after at least
+// `max_evaluations` candidates.
+bool stage_finished(const std::filesystem::path& folder, long max_evaluations);
+// Throws OptError for bad input; plots the run (opt/plot) when it has enough for a plot.
+StageOutcome run_stage(const StageRequest& stage, const std::atomic<bool>& stop);
+
+// What a worker needs to run a stage's trials: its run folder's task.toml and search.json (as JSON text),
+// sent with each job by a shared evaluator (MpiEvaluator::set_context).
+std::string stage_context(const std::filesystem::path& folder);
+// A worker's trial of any stage: the task built from the context (once per context, then kept), then its
+// trial. OptError for a malformed context.
+opt::ContextTrialFunction stage_trials();
+
 // The task file's text with top-level `key = ...` lines replaced (comments kept), e.g. the optimizer
 // chosen by --optimizer. A key not in the text is appended before the first table.
 std::string replace_top_level(const std::string& text, const std::string& origin,
                               const std::vector<std::pair<std::string, std::string>>& key_values);
+// The same in the table [`table`] (a key's value may span lines: all of them are replaced); a key not in it
+// is added after its header. OptError when the text has no such table.
+std::string replace_in_table(const std::string& text, const std::string& origin, const std::string& table,
+                             const std::vector<std::pair<std::string, std::string>>& key_values);
 
 }  // namespace kicklab::experiments

@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -44,6 +45,15 @@ nlohmann::json read_json(const fs::path& file) {
   } catch (const nlohmann::json::exception& e) {
     throw OptError(file.string() + ": not valid JSON (" + e.what() + ")");
   }
+}
+
+std::string timestamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  localtime_r(&now, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y%m%d-%H%M%S", &tm);
+  return buffer;
 }
 
 nlohmann::json named(const SearchSpace& space, const std::vector<double>& x) {

@@ -21,6 +21,9 @@ std::string read_text(const std::filesystem::path& file);
 // The file parsed as JSON; OptError naming it (and the parser's message) otherwise.
 nlohmann::json read_json(const std::filesystem::path& file);
 
+// The local date and time as run folders name it: "20261222-053000".
+std::string timestamp();
+
 // {"<name>": value, ...} in the space's order.
 nlohmann::json named(const SearchSpace& space, const std::vector<double>& x);
 
