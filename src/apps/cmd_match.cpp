@@ -48,7 +48,10 @@ struct MatchArgs {
 
 // A team's name for folder names: its name flag, else the strategy, else "cmd" for an external team.
 std::string label(const std::string& name, const std::string& cmd, const std::string& strategy) {
-  std::string s = !name.empty() ? name : (!cmd.empty() ? "cmd" : strategy);
+  std::string s = !name.empty() ? name
+                  : !cmd.empty() ? "cmd"
+                  : strategy.ends_with(".toml") ? std::filesystem::path(strategy).stem().string()
+                                                 : strategy;
   for (char& c : s) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
   }
@@ -191,7 +194,7 @@ void register_match_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "match",
       "play a full game between two teams on the embedded simulator (sync mode, as fast as possible)");
-  cmd->add_option("--left", a->left, "left built-in team (a strategy: data/teams/<name>.toml)")
+  cmd->add_option("--left", a->left, "left built-in team (a strategy: data/teams/<name>.toml, or a team file's path *.toml)")
       ->capture_default_str();
   cmd->add_option("--right", a->right, "right built-in team")->capture_default_str();
   cmd->add_option("--left-cmd", a->left_cmd,

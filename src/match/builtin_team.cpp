@@ -4,8 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "agent/agent.hpp"
+#include "agent/behavior/play_ball.hpp"
+#include "agent/motion/motion_manager.hpp"
 #include "referee/rules.hpp"
 #include "referee/team_composition.hpp"
 #include "robot/toml_reader.hpp"
@@ -51,6 +55,13 @@ std::vector<std::string> known_strategies(const std::filesystem::path& data_dir)
 }
 
 TeamFormation load_team(std::string_view strategy, const std::filesystem::path& data_dir) {
+  if (strategy.ends_with(".toml")) {
+    const std::filesystem::path file(strategy);
+    if (!std::filesystem::is_regular_file(file)) throw TeamError(fmt::format("team file {}: no such file", strategy));
+    TeamFormation team = load_team_file(file);
+    team.data_dir = data_dir;
+    return team;
+  }
   const auto known = known_strategies(data_dir);
   if (std::find(known.begin(), known.end(), strategy) == known.end()) {
     throw TeamError(fmt::format("unknown team strategy '{}' (known: {}; files in {})", strategy,
@@ -64,6 +75,7 @@ TeamFormation load_team(std::string_view strategy, const std::filesystem::path& 
 TeamFormation load_team_file(const std::filesystem::path& file) {
   TeamFormation team;
   team.strategy = file.stem().string();
+  team.file = std::filesystem::absolute(file);
   try {
     const toml::table root = robot::parse_toml_file(file);
     robot::TomlReader r(root, file.string());
@@ -77,6 +89,26 @@ TeamFormation load_team_file(const std::filesystem::path& file) {
       team.agent = true;
     } else {
       r.fail("behaviour", fmt::format("'{}' is not stand, wiggle or agent", behaviour));
+    }
+    if (r.has("play")) {
+      r.get("play", team.play);
+      if (team.play != "stand" && team.play != "dribble") {
+        r.fail("play", fmt::format("'{}' is not stand or dribble", team.play));
+      }
+      if (!team.agent && team.play != "stand") r.fail("play", "only an agent team plays the ball");
+    }
+    r.strings("walk_sets", [&](const std::string& set, std::size_t) { team.walk_sets.push_back(set); });
+    if (r.has("walk_layers")) {
+      std::string dir;
+      r.get("walk_layers", dir);
+      team.walk_layers = std::filesystem::path(dir).is_absolute() ? std::filesystem::path(dir)
+                                                                  : team.file.parent_path() / dir;
+      if (!std::filesystem::is_directory(team.walk_layers)) {
+        r.fail("walk_layers", fmt::format("{} is not a folder", team.walk_layers.string()));
+      }
+    }
+    if (!team.agent && (!team.walk_sets.empty() || !team.walk_layers.empty())) {
+      r.fail(team.walk_sets.empty() ? "walk_layers" : "walk_sets", "only an agent team walks");
     }
     if (!r.has("player")) r.fail("player", "missing: 11 [[player]] tables");
     const referee::RefereeRules limits;
@@ -123,7 +155,23 @@ BuiltinPlayerConfig player_config(const TeamFormation& team, int unum, std::stri
   c.data_dir = team.data_dir;
   c.team = std::move(team_name);
   c.slot = team.slot(unum);
+  c.play = team.play;
+  c.walk_sets = team.walk_sets;
+  c.walk_layers = team.walk_layers;
   return c;
+}
+
+std::map<std::string, std::string> walk_layers_for_type(const std::filesystem::path& dir, int robot_type) {
+  std::map<std::string, std::string> layers;
+  if (dir.empty()) return layers;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir / ("type" + std::to_string(robot_type)), ec)) {
+    if (e.path().extension() != ".toml") continue;
+    std::ifstream in(e.path());
+    if (!in) throw TeamError(e.path().string() + ": cannot read the walk layer");
+    layers[e.path().stem().string()] = std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  return layers;
 }
 
 BuiltinPlayer::BuiltinPlayer(const BuiltinPlayerConfig& config) {
@@ -134,7 +182,19 @@ BuiltinPlayer::BuiltinPlayer(const BuiltinPlayerConfig& config) {
     a.robot_type = config.slot.robot_type;
     a.data_dir = config.data_dir;
     a.seed = static_cast<std::uint64_t>(config.slot.unum);  // distinct per player, the same every game
+    a.walk_set_layers = walk_layers_for_type(config.walk_layers, config.slot.robot_type);
     agent_ = std::make_unique<agent::Agent>(std::move(a));
+    if (config.play == "dribble") {
+      std::vector<std::string> sets = config.walk_sets;
+      if (sets.empty()) sets = agent_->motion().walk().set_names();
+      for (const std::string& set : sets) {
+        if (!agent_->motion().walk().has_set(set)) {
+          throw TeamError(fmt::format("team '{}': walk_sets names '{}', not a walk set of robot type {}", config.team,
+                                      set, config.slot.robot_type));
+        }
+      }
+      agent_->set_task(std::make_unique<agent::PlayBall>(agent_->parameters(), std::move(sets)));
+    }
   }
   server::ScriptedAgentConfig s;
   s.behaviour = config.behaviour;

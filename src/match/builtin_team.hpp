@@ -5,9 +5,17 @@
 //   agent:   kicklab's own agent (agent/agent.hpp) plays each slot with its robot type: world model, stand,
 //            head scan, get-up; it beams to data/agent/formation.toml's spots (the team file must list
 //            the same ones; a test keeps data/teams/kicklab.toml equal to it).
+// An agent team's file may also say (all optional):
+//   play = "stand" | "dribble"   what the agent does with the ball: nothing (default), or every player
+//                                dribbles it toward the opponent goal (agent/behavior/play_ball.hpp);
+//   walk_sets = ["initial", ...] the walk sets the player may use (default: every set of the data);
+//   walk_layers = "DIR"          walk layers per robot type and set: DIR/type<N>/<set>.toml, each layered
+//                                last on that set (a walk progression's learned sets; relative to the file).
+// A team is named by its strategy (data/teams/<strategy>.toml) or by the path of a team file (*.toml).
 // A player is an InProcessAgent: it speaks only the agent protocol, so the same object plays in-process
 // (play_match) and over TCP (`kicklab player`).
 #include <cstddef>
+#include <map>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -40,6 +48,10 @@ struct TeamFormation {
   server::ScriptedAgentConfig::Behaviour behaviour = server::ScriptedAgentConfig::Behaviour::Stand;
   bool agent = false;                      // behaviour "agent": kicklab's agent plays (behaviour unused)
   std::filesystem::path data_dir;          // the data folder the file came from (the agent's data)
+  std::filesystem::path file;              // the team file (what a `kicklab player` process loads again)
+  std::string play = "stand";              // agent teams: "stand" or "dribble"
+  std::vector<std::string> walk_sets;      // agent teams: the sets the walk may use (empty: every set)
+  std::filesystem::path walk_layers;       // agent teams: DIR of type<N>/<set>.toml layers ("" none)
   std::vector<PlayerSlot> players;         // in unum order, 1..11
   const PlayerSlot& slot(int unum) const;  // throws TeamError for an unum not in the file
 };
@@ -54,6 +66,7 @@ class TeamError : public std::runtime_error {
 std::filesystem::path teams_dir(const std::filesystem::path& data_dir = {});
 // The strategies with a file in teams_dir, sorted.
 std::vector<std::string> known_strategies(const std::filesystem::path& data_dir = {});
+// A strategy name, or a path ending in ".toml": the team file (TeamError when it does not exist).
 // Loads data/teams/<strategy>.toml strictly (unknown key: error naming file and key). Checks every unum
 // 1..11 once, types 0..4 within rcssserver3d's team limits (3.4), beams inside the own half. An unknown
 // strategy is an error listing the known ones.
@@ -66,7 +79,13 @@ struct BuiltinPlayerConfig {
   std::filesystem::path data_dir;
   std::string team;  // team name sent in init
   PlayerSlot slot;
+  std::string play = "stand";          // TeamFormation's
+  std::vector<std::string> walk_sets;  // TeamFormation's
+  std::filesystem::path walk_layers;   // TeamFormation's
 };
+
+// The walk layers of DIR/type<N>/<set>.toml for one robot type (set name -> text); empty for an empty DIR.
+std::map<std::string, std::string> walk_layers_for_type(const std::filesystem::path& dir, int robot_type);
 
 BuiltinPlayerConfig player_config(const TeamFormation& team, int unum, std::string team_name);
 

@@ -52,6 +52,8 @@ bool game_over(const server::Simulation& sim) {
 std::string effective_name(const TeamSpec& t, Side side) {
   if (!t.name.empty()) return t.name;
   if (t.command) return side == Side::Left ? "left" : "right";
+  // A team file's path: its stem ("runs/wp/teams/goToTarget.toml" plays as "goToTarget").
+  if (t.strategy.ends_with(".toml")) return std::filesystem::path(t.strategy).stem().string();
   return t.strategy;
 }
 

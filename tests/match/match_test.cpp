@@ -184,6 +184,26 @@ TEST(MatchGoals, TrainerShotIntoTheRightGoalScoresForLeftAndRightKicksOffAgain) 
   EXPECT_TRUE(right_kick_after_goal) << log.text();
 }
 
+// The "dribble" team (agent/behavior/play_ball.hpp) plays the ball: its players walk to it and the kick-off
+// ends at the first touch (PlayOn) within seconds; the standing side never touches it in its own kick-off.
+TEST(MatchPlay, TheDribbleTeamWalksToTheBallAndKicksOff) {
+  MatchConfig c = short_game(25.0);
+  c.rules.single_half = true;
+  c.left.strategy = "dribble";
+  c.left.players = 3;
+  c.right.players = 1;
+  ModeLog log;
+  log.attach(c);
+  const MatchResult r = kicklab::match::play_match(c);
+  EXPECT_TRUE(r.completed);
+  const auto* play_on = log.first(PlayMode::PlayOn, 1);
+  ASSERT_NE(play_on, nullptr) << "nobody touched the ball:\n" << log.text();
+  // Player 3 beams to (-10, -1.5): 10 m at about 0.4 m/s after standing up and turning (measured 12.5 s with
+  // the full team).
+  EXPECT_LT(play_on->time, 22.0) << log.text();
+  EXPECT_GT(play_on->time, 5.0) << log.text();
+}
+
 TEST(MatchGoals, ShotIntoTheLeftGoalScoresForRight) {
   MatchConfig c = short_game(20.0);
   c.rules.single_half = true;
@@ -327,6 +347,21 @@ TEST(MatchTeams, TeamFileErrorsNameTheFileAndTheKey) {
   bad_beam.replace(bad_beam.find("beam = [-3.0"), 12, "beam = [3.0");
   const std::string beam = error_of("beam.toml", team_file(bad_beam));
   EXPECT_NE(beam.find("player[0].beam"), std::string::npos) << beam;
+  // An agent team's play and walk (builtin_team.hpp): only for agent teams, checked.
+  const auto agent_team = [&](const std::string& extra) {
+    return "behaviour = \"agent\"\n" + extra + players_of_types(legal);
+  };
+  EXPECT_EQ(error_of("dribble.toml", agent_team("play = \"dribble\"\nwalk_sets = [\"initial\"]\n")), "no error");
+  const std::string dance = error_of("dance.toml", agent_team("play = \"dance\"\n"));
+  EXPECT_NE(dance.find("play"), std::string::npos) << dance;
+  EXPECT_NE(dance.find("dance"), std::string::npos) << dance;
+  const std::string stand_play = error_of("stand_play.toml", team_file(players_of_types(legal), "play = \"dribble\"\n"));
+  EXPECT_NE(stand_play.find("only an agent team"), std::string::npos) << stand_play;
+  const std::string layers = error_of("layers.toml", agent_team("walk_layers = \"no/such/dir\"\n"));
+  EXPECT_NE(layers.find("walk_layers"), std::string::npos) << layers;
+  EXPECT_NE(layers.find("not a folder"), std::string::npos) << layers;
+  const std::string sets = error_of("sets.toml", agent_team("walk_sets = \"initial\"\n"));
+  EXPECT_NE(sets.find("walk_sets"), std::string::npos) << sets;
 }
 
 // --- processes ------------------------------------------------------------------------------------------
