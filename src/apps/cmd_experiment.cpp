@@ -1,6 +1,7 @@
 // `kicklab experiment NAME ...`: the papers' experiments, one command each, printing the paper's table beside
 // kicklab's and writing figures and results under a run folder printed at the end. Issue 8:
-// `experiment kick-table4` (Jouandeau & Hugel's Table IV and Figs. 3-6, src/experiments/kick_table4.hpp).
+// `experiment kick-table4` (Jouandeau & Hugel's Table IV and Figs. 3-6, src/experiments/kick_table4.hpp);
+// issue 9: `experiment walk-progression` (UT Austin Villa's Fig. 2, src/experiments/walk_progression.hpp).
 //
 // Exit codes: 0 when the experiment ended (also by Ctrl-C: each class's run folder keeps its history, and
 // the same command with --out FOLDER continues), 1 when it failed, 2 for bad flags or files.
@@ -9,14 +10,20 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "apps/commands.hpp"
 #include "experiments/kick_table4.hpp"
+#include "experiments/walk_progression.hpp"
+#include "experiments/task_run.hpp"
+#include "opt/eval/mpi_evaluator.hpp"
 #include "opt/run/run.hpp"
 
 namespace kicklab::apps {
@@ -98,6 +105,123 @@ int run_kick_table4(const KickTable4Args& a) {
   return 0;
 }
 
+// walk-progression --quick: one CMA-ES batch per stage of one trial each, two 3 s timing runs per set.
+constexpr long kQuickStageIterations = 4;
+constexpr int kQuickStageTrials = 1;
+constexpr int kQuickSpeedRuns = 2;
+constexpr double kQuickSpeedWindow = 3.0;
+
+struct WalkProgressionArgs {
+  experiments::WalkProgressionOptions options;
+  long iterations = -1;
+  int trials = -1;
+  int speed_runs = -1;
+  std::string budget;
+  std::string out;
+  std::string install_dir;
+  bool quick = false;
+  bool json = false;
+};
+
+// "12h", "90m", "45s" or plain seconds.
+double parse_duration(const std::string& text, const char* flag) {
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    throw UsageError(fmt::format("{} {}: not a duration (e.g. 12h, 90m, 600s or 600)", flag, text));
+  }
+  const std::string unit = text.substr(used);
+  const double scale = unit.empty() || unit == "s" ? 1.0 : unit == "m" ? 60.0 : unit == "h" ? 3600.0 : -1.0;
+  if (scale < 0.0 || !(value > 0.0) || !std::isfinite(value)) {
+    throw UsageError(fmt::format("{} {}: not a positive duration (e.g. 12h, 90m, 600s or 600)", flag, text));
+  }
+  return value * scale;
+}
+
+int run_walk_progression(const WalkProgressionArgs& a) {
+  auto log = spdlog::stderr_color_mt("experiment");
+  log->set_level(spdlog::level::warn);
+  spdlog::set_default_logger(log);
+  experiments::WalkProgressionOptions o = a.options;
+  if (a.quick) {
+    o.iterations = kQuickStageIterations;
+    o.trials = kQuickStageTrials;
+    o.speed_runs = kQuickSpeedRuns;
+    o.speed_window_s = kQuickSpeedWindow;
+  }
+  if (!a.budget.empty()) {
+    o.budget_s = parse_duration(a.budget, "--budget");
+    if (a.iterations < 0) o.iterations = 0;  // the budget alone ends the stages
+  }
+  if (a.iterations >= 0) o.iterations = a.iterations;
+  if (a.iterations == 0 && o.budget_s <= 0.0) throw UsageError("--iterations 0 needs a --budget");
+  if (a.trials == 0) throw UsageError("--trials must be >= 1");
+  if (a.trials > 0) o.trials = a.trials;
+  if (a.speed_runs == 0) throw UsageError("--speed-runs must be >= 1");
+  if (a.speed_runs > 0) o.speed_runs = a.speed_runs;
+  if (o.iterations < 0 || o.jobs < 0) throw UsageError("--iterations and --jobs must be >= 1");
+  o.out = a.out;
+  if (!a.install_dir.empty()) {
+    o.install = true;
+    o.install_dir = a.install_dir;
+  }
+  o.progress = !a.json;
+  o.command_line = command_line();
+  const std::atomic<bool>& stop = opt::install_stop_signals();
+  try {
+    experiments::check_walk_progression_tasks(o);
+  } catch (const opt::OptError& e) {
+    throw UsageError(e.what());
+  }
+  // Under mpirun/srun: rank 0 runs the experiment, every other rank the trials of whichever stage each job's
+  // context names (the session outlives the evaluator: declared first). --jobs is ignored then.
+  std::optional<opt::MpiSession> mpi;
+  std::unique_ptr<opt::MpiEvaluator> mpi_evaluator;
+  if (opt::mpi_launched()) {
+    int argc = 0;
+    char** argv = nullptr;
+    mpi.emplace(argc, argv);
+    if (mpi->rank() > 0) return opt::run_mpi_worker(experiments::stage_trials());
+    if (const std::string warning = opt::mpi_recovery_warning(); !warning.empty()) {
+      std::fprintf(stderr, "kicklab experiment: %s\n", warning.c_str());
+    }
+    mpi_evaluator = std::make_unique<opt::MpiEvaluator>(experiments::stage_trials());
+    o.evaluator = mpi_evaluator.get();
+    o.set_context = [e = mpi_evaluator.get()](const std::string& context) { e->set_context(context); };
+  }
+  const experiments::WalkProgressionResult r = experiments::run_walk_progression(o, stop);
+  // As `kicklab optimize`: a rank that hangs keeps MPI_Finalize waiting, so the job is ended by MPI_Abort(0)
+  // once the results are printed.
+  const bool stuck = mpi_evaluator != nullptr && (mpi_evaluator->stuck_ranks() > 0 || mpi_evaluator->dead_ranks() > 0);
+  if (mpi_evaluator != nullptr && mpi_evaluator->stuck_ranks() == 0) mpi_evaluator.reset();
+  const auto finish_mpi = [&] {
+    std::fflush(stdout);
+    if (stuck) mpi->abort(0);
+  };
+  if (r.interrupted) {
+    std::fprintf(stderr, "kicklab experiment: interrupted; continue with --out %s\n", r.folder.c_str());
+    if (!a.json) fmt::print("experiment folder: {}\n", r.folder.string());
+    finish_mpi();
+    return 0;
+  }
+  if (a.json) {
+    nlohmann::json j = experiments::walk_sets_json(r.rows, r.wall_s);
+    if (o.games > 0) j["games"] = experiments::walk_games_json(r.games);
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    fmt::print("{}", experiments::format_walk_sets(r.rows));
+    if (o.games > 0) fmt::print("{}", experiments::format_walk_games(r.games));
+    for (const auto& f : r.installed) fmt::print("installed {}\n", f.string());
+    fmt::print("wall time {:.1f} s; sets.csv, results.json, walk/type<N>/*.toml and the stage runs type<N>/ in\n",
+               r.wall_s);
+    fmt::print("experiment folder: {}\n", r.folder.string());
+  }
+  finish_mpi();
+  return 0;
+}
+
 template <class F>
 void guarded(const char* what, F&& f) {
   try {
@@ -138,6 +262,40 @@ void register_experiment_command(CLI::App& app) {
   kick->add_flag("--quick", a->quick, "a small experiment: 4 iterations of 2 trials, 3 test kicks per class");
   kick->add_flag("--json", a->json, "print {\"rows\": [...], \"wall_s\": ...} only");
   kick->callback([a] { guarded("kick-table4", [&] { return run_kick_table4(*a); }); });
+
+  auto w = std::make_shared<WalkProgressionArgs>();
+  CLI::App* walk = experiment->add_subcommand(
+      "walk-progression",
+      "UT Austin Villa's walk progression (paper 001 4.2, Fig. 2): goToTarget, then sprint (goToTarget held), then "
+      "positioning (both held), each by CMA-ES; times every set over 10 s from standstill beside the paper's "
+      "0.64 / 0.71 m/s; writes the learned sets, sets.csv and results.json under the experiment folder");
+  walk->add_option("--type", w->options.types, "robot types, one progression each (repeatable; default 0)")
+      ->check(CLI::Range(0, 4));
+  walk->add_option("--iterations", w->iterations, "candidates per stage (default 3000; with --budget: no limit)");
+  walk->add_option("--budget", w->budget,
+                   "wall time for the whole experiment, shared by the stages still to run: 12h, 90m, 600s or 600");
+  walk->add_option("--trials", w->trials, "trials (courses, starts) per candidate (default: each task file's)");
+  walk->add_option("--jobs,-j", w->options.jobs, "local worker processes (default: all cores)");
+  walk->add_option("--seed", w->options.seed, "the experiment's seed (default 1)");
+  walk->add_option("--speed-runs", w->speed_runs, "timing runs per set (default 10)");
+  walk->add_option("--out", w->out,
+                   "the experiment folder (default runs/walk-progression-<date>-<time>-s<seed>); an interrupted one "
+                   "is continued");
+  walk->add_flag("--install", w->options.install,
+                 "also write the learned sets into data/params/walk/type<N>/ (the agent's walk from then on)");
+  walk->add_option("--install-dir", w->install_dir,
+                   "write the learned sets into DIR/type<N>/ instead of data/params/walk (implies --install)");
+  walk->add_option("--games", w->options.games,
+                   "then play GoToTarget vs Initial and Final vs GoToTarget, N games each (`kicklab match --games`)")
+      ->check(CLI::Range(1, 100000));
+  walk->add_option("--game-jobs", w->options.game_jobs, "games at the same time (default: all cores)")
+      ->check(CLI::Range(1, 4096));
+  walk->add_option("--half-time", w->options.half_time_s, "the games' half in s (default: the rules' 300)")
+      ->check(CLI::PositiveNumber);
+  walk->add_flag("--quick", w->quick,
+                 "a small experiment: one CMA-ES batch of one trial per stage, two 3 s timing runs per set");
+  walk->add_flag("--json", w->json, "print {\"sets\": [{set, type, forward_10s_mps, falls, runs, ...}], \"wall_s\"} only");
+  walk->callback([w] { guarded("walk-progression", [&] { return run_walk_progression(*w); }); });
 }
 
 }  // namespace kicklab::apps

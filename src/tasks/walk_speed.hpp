@@ -1,0 +1,40 @@
+#pragma once
+// The walk's headline figure (paper 001 section 4.2: "as timed when walking forward for ten seconds after
+// starting from a stand still"): a kicklab Nao of one type stands, then walks straight forward with one
+// walk set at the full forward command for window_s; speed = metres along its start heading / window_s
+// (simulator ground truth). `runs` runs with seeded start variations (position +-0.5 m, heading +-30 deg,
+// settle time +-0.3 s: the physics is deterministic, so seeds must change more than vision noise), each
+// with its own seed; a run that fell counts its distance until the fall and is counted in `falls`.
+// What `experiment walk-progression` reports per set (`bench walk` prints the same figure as fwd10).
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace kicklab::tasks {
+
+struct ForwardSpeedConfig {
+  int robot_type = 0;
+  std::string set = "initial";
+  std::map<std::string, std::string> walk_set_layers;  // set -> TOML text on that set (learned layers)
+  std::vector<std::filesystem::path> walk_files;       // extra layers on every set
+  double window_s = 10.0;
+  int runs = 10;
+  std::uint64_t seed = 1;  // run i uses seed + i
+  std::filesystem::path data_dir;
+};
+
+struct ForwardSpeed {
+  double mean_mps = 0.0;
+  double min_mps = 0.0;
+  double max_mps = 0.0;
+  int runs = 0;
+  int falls = 0;
+  std::vector<double> speeds_mps;  // per run
+};
+
+// Throws what run_walk throws for bad walk layers (agent::walk::WalkParamsError naming the layer).
+ForwardSpeed forward_from_standstill(const ForwardSpeedConfig& config);
+
+}  // namespace kicklab::tasks
