@@ -57,15 +57,19 @@ TEST(KickoffFormation, TheShippedFormationIsALegalKickoff) {
   EXPECT_THROW(f.spot(12), std::out_of_range);
 }
 
-TEST(KickoffFormation, TheBuiltinKicklabTeamUsesTheSameSpots) {
+// The agent teams beam to the formation's spots; their team files list the same ones.
+TEST(KickoffFormation, TheBuiltinAgentTeamsUseTheSameSpots) {
   const auto f = agent::load_default_kickoff_formation();
-  const auto team = match::load_team("kicklab");
-  ASSERT_EQ(team.players.size(), 11u);
-  for (const auto& p : team.players) {
-    const auto& s = f.spot(p.unum);
-    EXPECT_DOUBLE_EQ(p.beam_x, s.x) << p.unum;
-    EXPECT_DOUBLE_EQ(p.beam_y, s.y) << p.unum;
-    EXPECT_DOUBLE_EQ(p.beam_rot_deg, s.rot_deg) << p.unum;
+  for (const char* strategy : {"kicklab", "dribble"}) {
+    const auto team = match::load_team(strategy);
+    EXPECT_TRUE(team.agent) << strategy;
+    ASSERT_EQ(team.players.size(), 11u) << strategy;
+    for (const auto& p : team.players) {
+      const auto& s = f.spot(p.unum);
+      EXPECT_DOUBLE_EQ(p.beam_x, s.x) << strategy << " " << p.unum;
+      EXPECT_DOUBLE_EQ(p.beam_y, s.y) << strategy << " " << p.unum;
+      EXPECT_DOUBLE_EQ(p.beam_rot_deg, s.rot_deg) << strategy << " " << p.unum;
+    }
   }
 }
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "binary_command.hpp"
 #include "run_command.hpp"
 #include "shared_dir.hpp"
 #include "temp_file.hpp"
@@ -18,19 +19,16 @@
 namespace {
 
 namespace fs = std::filesystem;
+using kicklab::testing::kicklab_binary;
+using kicklab::testing::mpiexec;
+using kicklab::testing::quoted;
+using kicklab::testing::read_json;
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-std::string kicklab() { return quoted((kicklab::testing::binary_dir() / "kicklab").string()); }
-
-nlohmann::json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
 
 TEST(KickTable4, QuickRunsEndToEnd) {
   const fs::path out = kicklab::testing::unique_temp_path("kick-table4");
   fs::remove_all(out);
-  const auto r = kicklab::testing::run_command(kicklab() + " experiment kick-table4 --quick --iterations 3 --jobs 2 "
+  const auto r = kicklab::testing::run_command(kicklab_binary() + " experiment kick-table4 --quick --iterations 3 --jobs 2 "
                                                "--json --out " + quoted(out.string()));
   ASSERT_EQ(r.status, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -84,7 +82,7 @@ TEST(KickTable4, QuickRunsEndToEnd) {
 }
 
 TEST(BenchKick, QuickJsonHasTheReportedFigures) {
-  const auto r = kicklab::testing::run_command(kicklab() + " bench kick --quick --json");
+  const auto r = kicklab::testing::run_command(kicklab_binary() + " bench kick --quick --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   for (const char* key : {"trial_s", "iterations_per_s", "projected_1000_iterations_min", "trials", "jobs",
@@ -99,7 +97,7 @@ TEST(KickTable4, BadFlagsExitWithTwo) {
   for (const std::string& args : {std::string(" --iterations 0"), std::string(" --test-kicks 1"),
                                   std::string(" --task /no/such.toml"),
                                   " --task " + quoted((kicklab::testing::source_dir() / "data/opt/tasks/leg_swing.toml").string())}) {
-    const auto r = kicklab::testing::run_command(kicklab() + " experiment kick-table4" + args + " 2>&1");
+    const auto r = kicklab::testing::run_command(kicklab_binary() + " experiment kick-table4" + args + " 2>&1");
     EXPECT_EQ(r.status, 2) << args << ": " << r.out;
     EXPECT_NE(r.out.find("kicklab experiment kick-table4: "), std::string::npos) << r.out;
   }

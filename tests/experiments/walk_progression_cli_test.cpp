@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "binary_command.hpp"
 #include "run_command.hpp"
 #include "shared_dir.hpp"
 #include "temp_file.hpp"
@@ -23,14 +24,11 @@
 namespace {
 
 namespace fs = std::filesystem;
+using kicklab::testing::kicklab_binary;
+using kicklab::testing::mpiexec;
+using kicklab::testing::quoted;
+using kicklab::testing::read_json;
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-std::string kicklab() { return quoted((kicklab::testing::binary_dir() / "kicklab").string()); }
-
-nlohmann::json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
 
 TEST(WalkProgressionCli, QuickRunsEndToEnd) {
   const fs::path out = kicklab::testing::unique_temp_path("walk-progression");
@@ -39,7 +37,7 @@ TEST(WalkProgressionCli, QuickRunsEndToEnd) {
   fs::remove_all(install);
   fs::create_directories(install / "type0");
   std::ofstream(install / "type0" / "initial.toml") << "max_step_size_x = 50.0\nfoot_separation = 101.5\n";
-  const auto r = kicklab::testing::run_command(kicklab() + " experiment walk-progression --quick --jobs 2 --json --out " +
+  const auto r = kicklab::testing::run_command(kicklab_binary() + " experiment walk-progression --quick --jobs 2 --json --out " +
                                                quoted(out.string()) + " --install-dir " + quoted(install.string()) +
                                                " --games 1 --half-time 2 --game-jobs 2");
   ASSERT_EQ(r.status, 0) << r.out;
@@ -131,22 +129,14 @@ TEST(WalkProgressionCli, QuickRunsEndToEnd) {
   fs::remove_all(install);
 }
 
-std::string mpirun() {
-#ifdef KICKLAB_MPIEXEC
-  return KICKLAB_MPIEXEC;
-#else
-  return "";
-#endif
-}
-
 // Under mpirun rank 0 runs the experiment and ranks 1 and 2 every stage's trials: each job carries its
 // stage's task (the context), so the same workers serve goToTarget, sprint and positioning in turn.
 TEST(WalkProgressionCli, QuickRunsUnderMpi) {
-  if (mpirun().empty() || !fs::exists(mpirun())) GTEST_SKIP() << "no mpiexec";
+  if (mpiexec().empty() || !fs::exists(mpiexec())) GTEST_SKIP() << "no mpiexec";
   const fs::path out = kicklab::testing::unique_temp_path("walk-progression-mpi");
   fs::remove_all(out);
   const auto r = kicklab::testing::run_command(
-      "timeout 300 " + quoted(mpirun()) + " --allow-run-as-root --oversubscribe --enable-recovery -np 3 " + kicklab() +
+      "timeout 300 " + quoted(mpiexec()) + " --allow-run-as-root --oversubscribe --enable-recovery -np 3 " + kicklab_binary() +
       " experiment walk-progression --quick --json --out " + quoted(out.string()));
   ASSERT_EQ(r.status, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -169,13 +159,13 @@ TEST(WalkProgressionCli, QuickRunsUnderMpi) {
 }
 
 TEST(WalkProgressionCli, BadFlagsExitTwoNamingThem) {
-  const auto budget = kicklab::testing::run_command(kicklab() + " experiment walk-progression --budget 3x 2>&1");
+  const auto budget = kicklab::testing::run_command(kicklab_binary() + " experiment walk-progression --budget 3x 2>&1");
   EXPECT_EQ(budget.status, 2) << budget.out;
   EXPECT_NE(budget.out.find("--budget 3x"), std::string::npos) << budget.out;
-  const auto zero = kicklab::testing::run_command(kicklab() + " experiment walk-progression --iterations 0 2>&1");
+  const auto zero = kicklab::testing::run_command(kicklab_binary() + " experiment walk-progression --iterations 0 2>&1");
   EXPECT_EQ(zero.status, 2) << zero.out;
   EXPECT_NE(zero.out.find("--iterations 0 needs a --budget"), std::string::npos) << zero.out;
-  const auto type = kicklab::testing::run_command(kicklab() + " experiment walk-progression --type 7 2>&1");
+  const auto type = kicklab::testing::run_command(kicklab_binary() + " experiment walk-progression --type 7 2>&1");
   EXPECT_NE(type.status, 0) << type.out;
   EXPECT_NE(type.out.find("--type"), std::string::npos) << type.out;
 }

@@ -489,7 +489,7 @@ TEST(MatchBinary, BadFlagsAndBadTeamsGiveClearErrors) {
   EXPECT_NE(both.out.find("excludes"), std::string::npos) << both.out;
   const ProcessOutput team = kicklab("match --left dance --no-replay");
   EXPECT_EQ(team.status, 1);
-  EXPECT_NE(team.out.find("unknown team strategy 'dance' (known: kicklab, stand, wiggle"), std::string::npos)
+  EXPECT_NE(team.out.find("unknown team strategy 'dance' (known: dribble, kicklab, stand, wiggle"), std::string::npos)
       << team.out;
 }
 

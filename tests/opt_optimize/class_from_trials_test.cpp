@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "binary_command.hpp"
 #include "run_command.hpp"
 #include "shared_dir.hpp"
 #include "temp_file.hpp"
@@ -19,9 +20,11 @@
 namespace {
 
 namespace fs = std::filesystem;
+using kicklab::testing::kicklab_binary;
+using kicklab::testing::mpiexec;
+using kicklab::testing::quoted;
+using kicklab::testing::read_json;
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-std::string kicklab() { return quoted((kicklab::testing::binary_dir() / "kicklab").string()); }
 
 std::string leg_swing_text() {
   std::ifstream in(kicklab::testing::source_dir() / "data/opt/tasks/leg_swing.toml");
@@ -43,11 +46,6 @@ std::vector<nlohmann::json> history(const fs::path& run) {
   return lines;
 }
 
-nlohmann::json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
-
 struct RunFolder {
   fs::path path;
   explicit RunFolder(const std::string& name) : path(kicklab::testing::unique_temp_path(name)) { fs::remove_all(path); }
@@ -55,7 +53,7 @@ struct RunFolder {
 };
 
 nlohmann::json optimize(const std::string& args, const fs::path& run) {
-  const auto r = kicklab::testing::run_command(kicklab() + " optimize " + args + " --jobs 2 --json --out " +
+  const auto r = kicklab::testing::run_command(kicklab_binary() + " optimize " + args + " --jobs 2 --json --out " +
                                                quoted(run.string()) + " 2>&1");
   EXPECT_EQ(r.status, 0) << r.out;
   try {
@@ -100,7 +98,7 @@ TEST(OptimizeClass, SearchesOnlyItsParametersWithTheGivenTrials) {
   EXPECT_NE(text.find("trials = 2\n"), std::string::npos) << text;
 
   // --resume keeps the class and the trials, and --iterations goes on to 8.
-  const auto r = kicklab::testing::run_command(kicklab() + " optimize --resume " + quoted(run.path.string()) +
+  const auto r = kicklab::testing::run_command(kicklab_binary() + " optimize --resume " + quoted(run.path.string()) +
                                                " --jobs 2 --iterations 8 --json 2>&1");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto resumed = history(run.path);
@@ -110,7 +108,7 @@ TEST(OptimizeClass, SearchesOnlyItsParametersWithTheGivenTrials) {
     EXPECT_EQ(l["trials"].size(), 2u);
   }
   // kicklab plot reads a class's run (one searched parameter: the fitness plot only).
-  const auto plot = kicklab::testing::run_command(kicklab() + " plot " + quoted(run.path.string()) + " 2>&1");
+  const auto plot = kicklab::testing::run_command(kicklab_binary() + " plot " + quoted(run.path.string()) + " 2>&1");
   EXPECT_EQ(plot.status, 0) << plot.out;
   EXPECT_TRUE(fs::exists(run.path / "plots" / "fitness.png"));
 }
@@ -162,7 +160,7 @@ TEST(OptimizeClass, TaskByNameAndErrorsNameWhatAndWhere) {
       {"leg-swing --class forward", {"forward", "leg_swing.toml"}},
   };
   for (const Case& c : cases) {
-    const auto r = kicklab::testing::run_command(kicklab() + " optimize " + c.args + " --out " +
+    const auto r = kicklab::testing::run_command(kicklab_binary() + " optimize " + c.args + " --out " +
                                                  quoted(run.path.string() + "-bad") + " 2>&1");
     EXPECT_EQ(r.status, 2) << c.args << ": " << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << "one line: " << r.out;

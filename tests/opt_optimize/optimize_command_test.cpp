@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "binary_command.hpp"
 #include "run_command.hpp"
 #include "shared_dir.hpp"
 #include "temp_file.hpp"
@@ -29,9 +30,11 @@ extern char** environ;
 namespace {
 
 namespace fs = std::filesystem;
+using kicklab::testing::kicklab_binary;
+using kicklab::testing::mpiexec;
+using kicklab::testing::quoted;
+using kicklab::testing::read_json;
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-std::string kicklab() { return quoted((kicklab::testing::binary_dir() / "kicklab").string()); }
 std::string task_file() { return (kicklab::testing::source_dir() / "data/opt/tasks/leg_swing.toml").string(); }
 
 std::vector<nlohmann::json> history(const fs::path& run) {
@@ -46,11 +49,6 @@ std::size_t history_lines(const fs::path& run) {
   std::size_t n = 0;
   for (std::string line; std::getline(in, line);) ++n;
   return n;
-}
-
-nlohmann::json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
 }
 
 // The history without wall-clock facts (times, which worker ran a trial and how often), which differ
@@ -113,7 +111,7 @@ nlohmann::json optimize(const std::string& prefix, const std::string& args, cons
     env = "KICKLAB_TEST_KILL_TRIAL=" + std::to_string(kill->first) + ":" + std::to_string(kill->second) + ":" +
           quoted((run.string() + ".killed")) + " ";
   }
-  const auto r = kicklab::testing::run_command(env + prefix + kicklab() + " optimize " + quoted(task_file()) + " " +
+  const auto r = kicklab::testing::run_command(env + prefix + kicklab_binary() + " optimize " + quoted(task_file()) + " " +
                                                args + " --json --out " + quoted(run.string()));
   fs::remove(run.string() + ".killed");
   EXPECT_EQ(r.status, 0) << r.out;
@@ -162,25 +160,17 @@ TEST(OptimizeCommand, EvolutionOnTwoLocalWorkersWithOneKilled) {
   EXPECT_NE(text.find("optimizer = \"evolution\""), std::string::npos) << text;
 }
 
-std::string mpirun() {
-#ifdef KICKLAB_MPIEXEC
-  return KICKLAB_MPIEXEC;
-#else
-  return "";
-#endif
-}
-
 class OptimizeUnderMpi : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(OptimizeUnderMpi, ThreeRanksWithOneWorkerKilled) {
-  if (mpirun().empty() || !fs::exists(mpirun())) GTEST_SKIP() << "no mpiexec";
+  if (mpiexec().empty() || !fs::exists(mpiexec())) GTEST_SKIP() << "no mpiexec";
   const std::string optimizer = GetParam();
   RunFolder run("mpi-" + optimizer);
   const long n = optimizer == "cmaes" ? 12 : 8;
   const std::pair<std::uint64_t, int> kill{optimizer == "cmaes" ? 8 : 3, 2};
   const nlohmann::json j =
       // --enable-recovery: without it OpenMPI ends the whole job when a rank dies (mpi_evaluator.hpp).
-      optimize(quoted(mpirun()) + " --allow-run-as-root --oversubscribe --enable-recovery -x KICKLAB_TEST_KILL_TRIAL -np 3 ",
+      optimize(quoted(mpiexec()) + " --allow-run-as-root --oversubscribe --enable-recovery -x KICKLAB_TEST_KILL_TRIAL -np 3 ",
                "--optimizer " + optimizer + " --max-evaluations " + std::to_string(n), run.path, kill);
   EXPECT_EQ(j["evaluations"].get<long>(), n);
   expect_complete(run.path, n, kill);
@@ -255,7 +245,7 @@ TEST_P(SigintResume, GivesTheUninterruptedRunsState) {
   EXPECT_EQ(static_cast<long>(history_lines(cut.path)), evaluations_at_stop);
   fs::remove(log);
 
-  const auto r = kicklab::testing::run_command(kicklab() + " optimize --resume " + quoted(cut.path.string()) +
+  const auto r = kicklab::testing::run_command(kicklab_binary() + " optimize --resume " + quoted(cut.path.string()) +
                                                " --jobs 2 --max-evaluations " + max + " --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const nlohmann::json resumed = nlohmann::json::parse(r.out);
@@ -280,7 +270,7 @@ TEST(OptimizeCommand, BadFlagsAndFilesExitWithTwo) {
        {std::string(" optimize /no/such/task.toml"), " optimize " + quoted(task_file()) + " --optimizer nope",
         " optimize " + quoted(task_file()) + " --jobs zero", " optimize " + quoted(task_file()) + " --frobnicate",
         std::string(" optimize --resume /no/such/run"), std::string(" optimize")}) {
-    const auto r = kicklab::testing::run_command(kicklab() + args + out);
+    const auto r = kicklab::testing::run_command(kicklab_binary() + args + out);
     EXPECT_EQ(r.status, 2) << args << ": " << r.out;
     EXPECT_NE(r.out.find("kicklab optimize: "), std::string::npos) << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << "one line: " << r.out;
@@ -288,7 +278,7 @@ TEST(OptimizeCommand, BadFlagsAndFilesExitWithTwo) {
   // A bad key in a task file names the file and the key.
   const kicklab::testing::TempFile bad("bad-task.toml", "task = \"leg-swing\"\ntrials = 1\noptimizer = \"cmaes\"\n"
                                                         "colour = 3\n");
-  const auto r = kicklab::testing::run_command(kicklab() + " optimize " + quoted(bad.path().string()) + out);
+  const auto r = kicklab::testing::run_command(kicklab_binary() + " optimize " + quoted(bad.path().string()) + out);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find("colour"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(bad.path().string()), std::string::npos) << r.out;
@@ -300,7 +290,7 @@ namespace {
 
 // `kicklab bench opt --quick --json` prints the figures as numbers (a benchmark: values not judged).
 TEST(BenchOpt, QuickJsonHasTheReportedFigures) {
-  const auto r = kicklab::testing::run_command(kicklab() + " bench opt --quick --json");
+  const auto r = kicklab::testing::run_command(kicklab_binary() + " bench opt --quick --json");
   ASSERT_EQ(r.status, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   for (const char* key : {"overhead_us_per_eval", "speedup_2_workers", "run_loop_us_per_eval", "wall_s_1_worker",
