@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all run test build deps configure bench optimize-kick clean
+.PHONY: all run test build deps configure bench optimize-kick optimize-walk clean
 
 all: build
 
@@ -41,6 +41,13 @@ bench: build
 KICK_ARGS ?=
 optimize-kick: build
 	./$(BUILD)/kicklab experiment kick-table4 $(KICK_ARGS)
+
+# UT Austin Villa's walk progression (Fig. 2): goToTarget, sprint, positioning by CMA-ES for robot type 0 within
+# 12 h, then each set timed over 10 s from standstill beside the paper's 0.64 / 0.71 m/s; prints the folder
+# (runs/walk-progression-...) with the learned sets. E.g. `make optimize-walk WALK_ARGS="--budget 2h --games 10"`.
+WALK_ARGS ?= --budget 12h
+optimize-walk: build
+	./$(BUILD)/kicklab experiment walk-progression $(WALK_ARGS)
 
 clean:
 	rm -rf $(BUILD)
