@@ -91,12 +91,21 @@ struct LearnedSet {
   fs::path folder;    // the stage's run folder
 };
 
+// The command that ran a stage: the first line of its command.txt (a continued experiment's own command
+// line is not what made a stage it read back), else this run's.
+std::string stage_command(const WalkProgressionOptions& o, const LearnedSet& l) {
+  std::ifstream in(l.folder / "command.txt");
+  std::string line;
+  if (std::getline(in, line) && !line.empty()) return line;
+  return o.command_line;
+}
+
 std::string learned_header(const WalkProgressionOptions& o, int type, const LearnedSet& l, const WalkSetRow* row) {
   std::string h = fmt::format(
       "# The '{}' walk set of robot type {}, learned by the {} stage of `kicklab experiment walk-progression`\n"
       "# (paper 001 section 4.2; src/experiments/walk_progression.hpp) on {}:\n#   {}\n"
       "# best fitness {} after {} candidates of {} trials ({}).\n",
-      l.stage->set, type, l.stage->name, opt::run_folder::timestamp(), o.command_line, number(l.outcome.best_fitness),
+      l.stage->set, type, l.stage->name, opt::run_folder::timestamp(), stage_command(o, l), number(l.outcome.best_fitness),
       l.outcome.evaluations, l.outcome.trials, l.outcome.stopped);
   if (row != nullptr) {
     h += fmt::format("# Forward over {:g} s from standstill: {} m/s (min {}, max {}), {} falls in {} runs.\n",

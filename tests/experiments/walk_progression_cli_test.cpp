@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -114,6 +115,11 @@ TEST(WalkProgressionCli, QuickRunsEndToEnd) {
     ASSERT_TRUE(fs::exists(layer)) << layer;
     const toml::table l = toml::parse_file(layer.string());
     EXPECT_EQ(l.size(), t["params"].size()) << set;
+    std::ifstream text_in(layer);
+    const std::string text((std::istreambuf_iterator<char>(text_in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("walk-progression --quick"), std::string::npos) << text;  // the command that made it
+    EXPECT_NE(text.find("stage " + std::string(set == std::string("initial") ? "goToTarget" : set)), std::string::npos)
+        << text;
     EXPECT_TRUE(fs::exists(install / "type0" / (std::string(set) + ".toml"))) << set;
   }
   const toml::table installed = toml::parse_file((install / "type0" / "initial.toml").string());
