@@ -123,21 +123,10 @@ struct WalkProgressionArgs {
   bool json = false;
 };
 
-// "12h", "90m", "45s" or plain seconds.
 double parse_duration(const std::string& text, const char* flag) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    throw UsageError(fmt::format("{} {}: not a duration (e.g. 12h, 90m, 600s or 600)", flag, text));
-  }
-  const std::string unit = text.substr(used);
-  const double scale = unit.empty() || unit == "s" ? 1.0 : unit == "m" ? 60.0 : unit == "h" ? 3600.0 : -1.0;
-  if (scale < 0.0 || !(value > 0.0) || !std::isfinite(value)) {
-    throw UsageError(fmt::format("{} {}: not a positive duration (e.g. 12h, 90m, 600s or 600)", flag, text));
-  }
-  return value * scale;
+  const std::optional<double> seconds = duration_seconds(text);
+  if (!seconds) throw UsageError(fmt::format("{} {}: not a positive duration (e.g. {})", flag, text, kDurationExamples));
+  return *seconds;
 }
 
 int run_walk_progression(const WalkProgressionArgs& a) {

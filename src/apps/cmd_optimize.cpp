@@ -174,8 +174,9 @@ int run_optimize(const OptimizeArgs& a) {
     config.max_evaluations = kQuickEvaluations;
   }
   if (!a.budget.empty()) {
-    config.budget_s = parse_number<double>(a.budget, "--budget");
-    if (!(config.budget_s > 0.0)) throw UsageError("--budget must be > 0 seconds");
+    const std::optional<double> budget = duration_seconds(a.budget);
+    if (!budget) throw UsageError("--budget: '" + a.budget + "' is not a positive duration (e.g. " + kDurationExamples + ")");
+    config.budget_s = *budget;
   }
   int jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   if (!a.jobs.empty()) {
@@ -319,7 +320,7 @@ void register_optimize_command(CLI::App& app) {
   cmd->add_option("--max-evaluations,--iterations", a->max_evaluations,
                   "stop after this many candidates, each of k trials (Alg. 1's iterations; at the end of the batch "
                   "that reaches it)");
-  cmd->add_option("--budget", a->budget, "stop after this many wall seconds (between batches)");
+  cmd->add_option("--budget", a->budget, "stop after this much wall time, between batches: 12h, 90m, 600s or 600 (seconds)");
   cmd->add_option("--trial-timeout", a->trial_timeout,
                   "a worker running one trial longer is killed and the trial given to another (s)");
   cmd->add_option("--out", a->out, "the run folder (default: runs/<task>-<optimizer>-<date>-<time>-s<seed>)");

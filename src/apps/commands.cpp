@@ -1,5 +1,8 @@
 #include "apps/commands.hpp"
 
+#include <cmath>
+#include <exception>
+
 namespace kicklab::apps {
 
 void register_server_command(CLI::App& app);  // cmd_server.cpp
@@ -26,6 +29,20 @@ void register_commands(CLI::App& app) {
   register_plot_command(app);
   register_optimize_command(app);
   register_experiment_command(app);
+}
+
+std::optional<double> duration_seconds(const std::string& text) {
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  const std::string unit = text.substr(used);
+  const double scale = unit.empty() || unit == "s" ? 1.0 : unit == "m" ? 60.0 : unit == "h" ? 3600.0 : -1.0;
+  if (scale < 0.0 || !(value > 0.0) || !std::isfinite(value)) return std::nullopt;
+  return value * scale;
 }
 
 }  // namespace kicklab::apps

@@ -1,6 +1,8 @@
 #pragma once
 // Each subcommand lives in its own cmd_<name>.cpp and is registered here.
 #include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
 
 namespace kicklab::apps {
 
@@ -17,5 +19,10 @@ void register_bench_kick_command(CLI::App& bench);
 inline void finish(int code) {
   if (code != 0) throw CLI::RuntimeError(code);
 }
+
+// A wall-time flag's value: "12h", "90m", "600s" or plain seconds ("600"); nullopt unless it is a finite
+// positive duration (the caller names the flag in its usage error).
+std::optional<double> duration_seconds(const std::string& text);
+inline constexpr const char* kDurationExamples = "12h, 90m, 600s or 600";
 
 }  // namespace kicklab::apps

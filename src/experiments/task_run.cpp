@@ -19,11 +19,7 @@ namespace kicklab::experiments {
 
 namespace fs = std::filesystem;
 
-namespace {
-
 fs::path tasks_folder() { return fs::path(KICKLAB_DATA_DIR) / "opt" / "tasks"; }
-
-}  // namespace
 
 std::vector<std::string> task_file_names() {
   std::vector<std::string> names;

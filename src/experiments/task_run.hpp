@@ -26,6 +26,8 @@ namespace kicklab::experiments {
 // A task file path, or a task name: `kick-distance` -> <data>/opt/tasks/kick_distance.toml ('-' -> '_').
 // OptError naming what was asked and listing the task files there when it is neither.
 std::filesystem::path resolve_task_file(const std::string& name_or_path);
+// Where the shipped task files are: <data>/opt/tasks.
+std::filesystem::path tasks_folder();
 // The task names with a file under <data>/opt/tasks ("kick-distance", "leg-swing", ...).
 std::vector<std::string> task_file_names();
 

@@ -37,8 +37,7 @@ constexpr std::uint64_t kTimingSeedSalt = 0x7717'5eed'0000ULL;
 
 const double kNaN = std::nan("");
 
-fs::path tasks_dir() { return fs::path(KICKLAB_DATA_DIR) / "opt" / "tasks"; }
-fs::path stage_task_file(const WalkStage& s) { return tasks_dir() / s.task_file; }
+fs::path stage_task_file(const WalkStage& s) { return tasks_folder() / s.task_file; }
 
 std::string type_dir(int type) { return "type" + std::to_string(type); }
 

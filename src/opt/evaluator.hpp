@@ -20,6 +20,12 @@ using TrialFunction = std::function<TrialOutcome(const std::vector<double>& x, s
 // after another (an experiment's stages) build each task from its context, e.g. the stage's task file.
 using ContextTrialFunction =
     std::function<TrialOutcome(const std::string& context, const std::vector<double>& x, std::uint64_t seed)>;
+// A plain trial as a context trial that ignores its context (one task for the whole run).
+inline ContextTrialFunction ignoring_context(TrialFunction trial) {
+  return [trial = std::move(trial)](const std::string&, const std::vector<double>& x, std::uint64_t seed) {
+    return trial(x, seed);
+  };
+}
 
 // The seed of trial `trial` of candidate `candidate_id` in a run seeded `run_seed` (splitmix64 of the three):
 // the same in every evaluator, so where a trial runs never changes its outcome.

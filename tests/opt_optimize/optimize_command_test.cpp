@@ -142,7 +142,7 @@ TEST(OptimizeCommand, CmaesOnTwoLocalWorkersWithOneKilled) {
 
 TEST(OptimizeCommand, EvolutionOnTwoLocalWorkersWithOneKilled) {
   RunFolder run("evolution-local");
-  const nlohmann::json j = optimize("", "--optimizer evolution --jobs 2 --max-evaluations 10", run.path, {{4, 0}});
+  const nlohmann::json j = optimize("", "--optimizer evolution --jobs 2 --max-evaluations 10 --budget 10m", run.path, {{4, 0}});
   EXPECT_EQ(j["evaluations"].get<long>(), 10);
   expect_complete(run.path, 10, {{4, 0}});
   const auto lines = history(run.path);
@@ -269,6 +269,7 @@ TEST(OptimizeCommand, BadFlagsAndFilesExitWithTwo) {
   for (const std::string& args :
        {std::string(" optimize /no/such/task.toml"), " optimize " + quoted(task_file()) + " --optimizer nope",
         " optimize " + quoted(task_file()) + " --jobs zero", " optimize " + quoted(task_file()) + " --frobnicate",
+        " optimize " + quoted(task_file()) + " --budget 3x", " optimize " + quoted(task_file()) + " --budget 0m",
         std::string(" optimize --resume /no/such/run"), std::string(" optimize")}) {
     const auto r = kicklab::testing::run_command(kicklab_binary() + args + out);
     EXPECT_EQ(r.status, 2) << args << ": " << r.out;

@@ -96,11 +96,7 @@ void MpiSession::abort(int exit_code) {
 }
 
 int run_mpi_worker(const TrialFunction& trial, const PoolSettings& settings) {
-  return run_mpi_worker(
-      ContextTrialFunction([trial](const std::string&, const std::vector<double>& x, std::uint64_t seed) {
-        return trial(x, seed);
-      }),
-      settings);
+  return run_mpi_worker(ignoring_context(trial), settings);
 }
 
 int run_mpi_worker(const ContextTrialFunction& trial, const PoolSettings& settings) {
@@ -265,9 +261,7 @@ struct MpiEvaluator::State {
 };
 
 MpiEvaluator::MpiEvaluator(TrialFunction trial, PoolSettings settings)
-    : MpiEvaluator(ContextTrialFunction([trial = std::move(trial)](const std::string&, const std::vector<double>& x,
-                                                                   std::uint64_t seed) { return trial(x, seed); }),
-                   settings) {}
+    : MpiEvaluator(ignoring_context(std::move(trial)), settings) {}
 
 void MpiEvaluator::set_context(std::string context) { state_->context = std::move(context); }
 

@@ -121,8 +121,7 @@ TrialReply decode_reply(std::string_view bytes) {
 }
 
 TrialReply run_job(const TrialFunction& trial, const TrialJob& job) {
-  return run_job([&trial](const std::string&, const std::vector<double>& x, std::uint64_t seed) { return trial(x, seed); },
-                 job);
+  return run_job(ignoring_context(trial), job);
 }
 
 TrialReply run_job(const ContextTrialFunction& trial, const TrialJob& job) {
