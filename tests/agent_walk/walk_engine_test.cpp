@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -130,6 +132,28 @@ TEST(WalkEngine, FullForwardMovesStanceBackAndSwingForwardByAStep) {
     EXPECT_NEAR(swing_move, 0.050, 0.0025) << p;  // from -step/2 to +step/2 (within 5%)
     EXPECT_GE(phase.size(), 18u);
     EXPECT_LE(phase.size(), 20u);
+  }
+}
+
+// swing_shape: the same step, the swing's peak speed from pi/2 times its mean (raised cosine) down to the
+// mean (constant speed): what lets a fast step land where it was asked to on speed-limited hip motors.
+TEST(WalkEngine, SwingShapeLowersThePeakSwingSpeedForTheSameStep) {
+  for (const double shape : {0.0, 0.5, 1.0}) {
+    Fixture f;
+    f.params.swing_shape = shape;
+    f.engine.set_params(f.params);
+    const WalkRequest full{1.0, 0.0, 0.0};
+    f.run(full, kConverged);
+    const auto phase = f.one_phase(full);
+    const bool left_swing = phase.front().left_swing;
+    const auto swing_y = [&](const WalkOutput& o) { return (left_swing ? o.left_foot : o.right_foot).translation().y(); };
+    double peak = 0.0;
+    for (std::size_t i = 1; i < phase.size(); ++i) peak = std::max(peak, swing_y(phase[i]) - swing_y(phase[i - 1]));
+    EXPECT_NEAR(swing_y(phase.back()) - swing_y(phase.front()), 0.050, 0.0025) << shape;
+    // The moving window: fraction_moving 0.6 of 0.38 s, 11.4 cycles for the 50 mm step.
+    const double mean = 0.050 / (0.6 * 0.38 / kCycle);
+    const double expected = ((1.0 - shape) * std::numbers::pi / 2.0 + shape) * mean;
+    EXPECT_NEAR(peak, expected, 0.08 * expected) << shape;
   }
 }
 

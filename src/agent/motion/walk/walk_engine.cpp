@@ -17,6 +17,13 @@ double raised_cosine(double tau, double start, double length) {
   return 0.5 * (1.0 - std::cos(std::numbers::pi * u));
 }
 
+// The swing's progress over its window [start, start + length]: a blend of the raised cosine (shape 0) and
+// constant speed (shape 1); 0 before the window, 1 after it.
+double swing_progress(double tau, double start, double length, double shape) {
+  const double u = std::clamp((tau - start) / length, 0.0, 1.0);
+  return (1.0 - shape) * raised_cosine(tau, start, length) + shape * u;
+}
+
 // The pendulum's lean toward the stance foot as a fraction of shift_amount: (cosh(kT/2) - cosh(ks)) /
 // (cosh(kT/2) - 1), written with sinh products so that a small kT does not cancel to 0/0.
 double pendulum_lean(double tau, double phase_length, double walk_height) {
@@ -138,7 +145,7 @@ WalkOutput WalkEngine::step(const WalkRequest& request, double dt) {
   // Stance: the torso moves over it by one step per phase; its yaw relaxes to 0, turning the torso.
   stance.forward -= step_forward_ * advance;
   stance.left -= step_side_ * advance;
-  const double moving = raised_cosine(tau_, params_.fraction_still, params_.fraction_moving);
+  const double moving = swing_progress(tau_, params_.fraction_still, params_.fraction_moving, params_.swing_shape);
   const double old_yaw = stance.yaw;
   stance.yaw = stance_start_.yaw * (1.0 - moving);
 

@@ -15,7 +15,8 @@
 //   with t a phase fraction and k from mm; here s is in seconds and k in 1/s.
 // - Forward / side: the stance foot moves back (right, left) by step * dt / T each cycle, so the torso
 //   advances exactly one step per phase and the odometry is the step; the swing foot goes from where it
-//   was to +step/2 (forward) along a raised cosine over [fraction_still, fraction_still + fraction_moving].
+//   was to +step/2 (forward) over [fraction_still, fraction_still + fraction_moving], along a raised cosine
+//   blended toward constant speed by swing_shape (a lower peak speed for the saturating hip motors).
 //   Sideways only the leading leg (the left one when walking left) steps out (to +step_y from its stance
 //   place), the other closes to its standing place: the feet never come closer than foot_separation.
 // - Height: the swing foot lifts by step_height * 0.5 (1 - cos(2 pi (tau - f_g) / f_a)) for tau in

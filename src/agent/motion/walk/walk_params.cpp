@@ -21,7 +21,7 @@ struct Key {
 
 constexpr double kUnit = 1.0;
 
-const std::array<Key, 32> kKeys = {{
+const std::array<Key, 33> kKeys = {{
     {"max_step_size_angle", &WalkParams::max_step_size_angle, kUnit},
     {"max_step_size_x", &WalkParams::max_step_size_x, kMillimetre},
     {"max_step_size_y", &WalkParams::max_step_size_y, kMillimetre},
@@ -53,6 +53,7 @@ const std::array<Key, 32> kKeys = {{
     {"joint_scale", &WalkParams::joint_scale, kUnit},
     {"joint_feedforward", &WalkParams::joint_feedforward, kUnit},
     {"torso_pitch", &WalkParams::torso_pitch, kUnit},
+    {"swing_shape", &WalkParams::swing_shape, kUnit},
     {"stop_step_fraction", &WalkParams::stop_step_fraction, kUnit},
 }};
 

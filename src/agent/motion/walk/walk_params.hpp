@@ -49,6 +49,11 @@ struct WalkParams {
   // kicklab's addition: a constant forward lean of the torso over the feet (rad, + = forward), applied
   // like the tilt feedback, as a rotation of both foot targets about the torso.
   double torso_pitch = 0.0;
+  // kicklab's addition: the swing foot's path in time over its moving window, 0 = a raised cosine (starts
+  // and ends at rest, the release's smooth swing; peak speed pi/2 times the mean), 1 = constant speed
+  // (peak = mean), between: a blend. The hip pitch motor saturates at 6.14 rad/s: with a raised cosine a
+  // step of 12 cm in 0.07 s asks for about 8.6 rad/s at mid-swing, so the foot lands short of its step.
+  double swing_shape = 0.0;
   // kicklab's addition: asked to stop, the walk keeps stepping until every smoothed step is within this
   // fraction of its maximum (0: until they have decayed to nothing; 1: at the next phase switch).
   double stop_step_fraction = 0.0;
