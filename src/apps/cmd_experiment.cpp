@@ -110,12 +110,16 @@ constexpr long kQuickStageIterations = 4;
 constexpr int kQuickStageTrials = 1;
 constexpr int kQuickSpeedRuns = 2;
 constexpr double kQuickSpeedWindow = 3.0;
+constexpr int kQuickConfirmCandidates = 2;
+constexpr int kQuickConfirmTrials = 1;
 
 struct WalkProgressionArgs {
   experiments::WalkProgressionOptions options;
   long iterations = -1;
   int trials = -1;
   int speed_runs = -1;
+  int confirm = -1;
+  int confirm_trials = -1;
   std::string budget;
   std::string out;
   std::string install_dir;
@@ -139,7 +143,12 @@ int run_walk_progression(const WalkProgressionArgs& a) {
     o.trials = kQuickStageTrials;
     o.speed_runs = kQuickSpeedRuns;
     o.speed_window_s = kQuickSpeedWindow;
+    o.confirm_candidates = kQuickConfirmCandidates;
+    o.confirm_trials = kQuickConfirmTrials;
   }
+  if (a.confirm >= 0) o.confirm_candidates = a.confirm;
+  if (a.confirm_trials == 0) throw UsageError("--confirm-trials must be >= 1");
+  if (a.confirm_trials > 0) o.confirm_trials = a.confirm_trials;
   if (!a.budget.empty()) {
     o.budget_s = parse_duration(a.budget, "--budget");
     if (a.iterations < 0) o.iterations = 0;  // the budget alone ends the stages
@@ -281,6 +290,12 @@ void register_experiment_command(CLI::App& app) {
       ->check(CLI::Range(1, 4096));
   walk->add_option("--half-time", w->options.half_time_s, "the games' half in s (default: the rules' 300)")
       ->check(CLI::PositiveNumber);
+  walk->add_option("--confirm", w->confirm,
+                   "each stage's result: the best mean of its K best candidates evaluated again on fresh seeds "
+                   "(default 5; 0: the run's best)")
+      ->check(CLI::Range(0, 1000));
+  walk->add_option("--confirm-trials", w->confirm_trials, "fresh seeds per confirmed candidate (default 10)")
+      ->check(CLI::Range(1, 1000));
   walk->add_flag("--quick", w->quick,
                  "a small experiment: one CMA-ES batch of one trial per stage, two 3 s timing runs per set");
   walk->add_flag("--json", w->json, "print {\"sets\": [{set, type, forward_10s_mps, falls, runs, ...}], \"wall_s\"} only");

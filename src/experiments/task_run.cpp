@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -195,6 +197,111 @@ bool stage_finished(const fs::path& folder, long max_evaluations) {
   return stopped == "done" || stopped == "budget" || (max_evaluations > 0 && s.value("evaluations", 0L) >= max_evaluations);
 }
 
+fs::path confirmed_file(const fs::path& folder) { return folder / "confirmed.json"; }
+
+namespace {
+
+// The seeds of a confirmation: not the run's (trial_seed of another run seed), so that the candidates meet
+// courses they were not selected on.
+constexpr std::uint64_t kConfirmSeedSalt = 0x636f6e6669726dULL;  // "confirm"
+
+// Re-evaluates the run's best candidates (StageRequest::confirm_*); false when stopped.
+bool confirm_stage(const StageRequest& stage, const std::atomic<bool>& stop, StageOutcome& out) {
+  const fs::path file = confirmed_file(stage.folder);
+  if (fs::exists(file)) {
+    const nlohmann::json j = opt::run_folder::read_json(file);
+    if (j.value("candidates_asked", 0) == stage.confirm_candidates && j.value("trials", 0) == stage.confirm_trials) {
+      out.params = opt::read_run_params(file);
+      out.confirmed = true;
+      out.confirmed_id = j.at("chosen").get<std::uint64_t>();
+      out.confirmed_fitness = j.at("fitness").get<double>();
+      out.confirmed_successes = j.at("successes").get<int>();
+      return true;
+    }
+  }
+  TaskRunRequest request = stage.request;
+  request.resume = stage.folder;
+  PreparedRun run = prepare_task_run(request);
+  // The run's best few, by their fitness in the run.
+  std::vector<nlohmann::json> lines;
+  {
+    std::ifstream in(stage.folder / "history.jsonl");
+    std::string line;
+    while (std::getline(in, line)) {
+      if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
+    }
+  }
+  if (lines.empty()) throw opt::OptError((stage.folder / "history.jsonl").string() + ": no candidate to confirm");
+  std::stable_sort(lines.begin(), lines.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a.at("fitness").get<double>() > b.at("fitness").get<double>();
+  });
+  lines.resize(std::min(lines.size(), static_cast<std::size_t>(stage.confirm_candidates)));
+  std::vector<opt::Candidate> candidates;
+  const std::vector<std::string> names = run.search.searched.names();
+  for (const nlohmann::json& l : lines) {
+    opt::Candidate c;
+    c.id = l.at("id").get<std::uint64_t>();
+    c.trials = stage.confirm_trials;
+    for (const std::string& n : names) c.x.push_back(l.at("x").at(n).get<double>());
+    candidates.push_back(std::move(c));
+  }
+  if (stage.progress) {
+    fmt::print(stderr, "{}: confirming the best {} candidates on {} fresh seeds each\n", stage.label,
+               candidates.size(), stage.confirm_trials);
+  }
+  std::optional<opt::LocalPoolEvaluator> local;
+  opt::Evaluator* evaluator = stage.evaluator;
+  if (evaluator == nullptr) {
+    evaluator = &local.emplace(run.trial(), stage.jobs);
+  } else if (stage.set_context) {
+    stage.set_context(stage_context(stage.folder));
+  }
+  const std::optional<opt::BatchResult> batch = evaluator->evaluate(candidates, run.seed ^ kConfirmSeedSalt, &stop);
+  if (!batch) return false;
+  nlohmann::json rows = nlohmann::json::array();
+  std::size_t chosen = 0;
+  double chosen_mean = -std::numeric_limits<double>::infinity();
+  int chosen_successes = 0;
+  for (std::size_t i = 0; i < batch->evaluations.size(); ++i) {
+    const opt::Evaluation& e = batch->evaluations[i];
+    double sum = 0.0;
+    int successes = 0;
+    for (const opt::TrialOutcome& t : e.outcomes) {
+      sum += t.value;
+      successes += t.success ? 1 : 0;
+    }
+    const double mean = sum / static_cast<double>(e.outcomes.size());
+    rows.push_back({{"id", e.candidate.id}, {"run_fitness", lines[i].at("fitness")}, {"mean", mean},
+                    {"successes", successes}});
+    if (mean > chosen_mean) {
+      chosen = i;
+      chosen_mean = mean;
+      chosen_successes = successes;
+    }
+  }
+  const std::vector<double> full = run.search.expand(candidates[chosen].x);
+  nlohmann::json params = nlohmann::json::object();
+  const std::vector<std::string> full_names = run.search.full.names();
+  for (std::size_t i = 0; i < full.size(); ++i) params[full_names[i]] = full[i];
+  const nlohmann::json record{{"candidates_asked", stage.confirm_candidates},
+                              {"trials", stage.confirm_trials},
+                              {"seed", run.seed ^ kConfirmSeedSalt},
+                              {"candidates", rows},
+                              {"chosen", candidates[chosen].id},
+                              {"fitness", chosen_mean},
+                              {"successes", chosen_successes},
+                              {"params", params}};
+  opt::run_folder::write_atomically(file, record.dump(2) + "\n");
+  out.params = opt::read_run_params(file);
+  out.confirmed = true;
+  out.confirmed_id = candidates[chosen].id;
+  out.confirmed_fitness = chosen_mean;
+  out.confirmed_successes = chosen_successes;
+  return true;
+}
+
+}  // namespace
+
 StageOutcome run_stage(const StageRequest& stage, const std::atomic<bool>& stop) {
   StageOutcome out;
   if (!stage_finished(stage.folder, stage.max_evaluations)) {
@@ -240,6 +347,9 @@ StageOutcome run_stage(const StageRequest& stage, const std::atomic<bool>& stop)
   out.stopped = summary.value("stopped", "");
   out.trials = out.file.trials;
   if (const auto record = opt::read_search_record(stage.folder)) out.trials = record->value("trials", out.trials);
+  if (stage.confirm_candidates > 0 && stage.confirm_trials > 0 && !confirm_stage(stage, stop, out)) {
+    out.interrupted = true;
+  }
   return out;
 }
 

@@ -87,6 +87,13 @@ struct StageRequest {
   // context (stage_context); nullptr: `jobs` local workers for this stage.
   opt::Evaluator* evaluator = nullptr;
   std::function<void(const std::string&)> set_context;
+  // Confirmation (0 candidates: none): a noisy task's best is its luckiest evaluation, so the stage's result
+  // is instead the best mean of the run's `confirm_candidates` best candidates, each evaluated again on
+  // `confirm_trials` fresh seeds (never the run's). Written to the folder's confirmed.json (the candidates,
+  // their means and successes, and "params", readable by --from / read_run_params); read back when it holds
+  // the same counts.
+  int confirm_candidates = 0;
+  int confirm_trials = 0;
 };
 
 struct StageOutcome {
@@ -97,7 +104,15 @@ struct StageOutcome {
   int trials = 0;
   std::string stopped;                   // the summary's ("done", "max-evaluations", "budget")
   bool interrupted = false;              // stopped by the stop flag: nothing else is set
+  // With confirmation: `params` are the confirmed candidate's; its mean over the fresh seeds.
+  bool confirmed = false;
+  std::uint64_t confirmed_id = 0;
+  double confirmed_fitness = 0.0;
+  int confirmed_successes = 0;          // of confirm_trials
 };
+
+// confirmed.json of a stage folder: where a confirmed stage's result is (for --from of the next stage).
+std::filesystem::path confirmed_file(const std::filesystem::path& folder);
 
 // The folder's summary says the run ended (not interrupted) by its optimizer, a budget, or after at least
 // `max_evaluations` candidates.

@@ -106,6 +106,12 @@ std::string learned_header(const WalkProgressionOptions& o, int type, const Lear
       "# best fitness {} after {} candidates of {} trials ({}).\n",
       l.stage->set, type, l.stage->name, opt::run_folder::timestamp(), stage_command(o, l), number(l.outcome.best_fitness),
       l.outcome.evaluations, l.outcome.trials, l.outcome.stopped);
+  if (l.outcome.confirmed) {
+    h += fmt::format("# This is candidate {}: the best mean, {} ({} of {} trials without a fall), of the run's best {}\n"
+                     "# evaluated again on fresh seeds (confirmed.json).\n",
+                     l.outcome.confirmed_id, number(l.outcome.confirmed_fitness), l.outcome.confirmed_successes,
+                     o.confirm_trials, o.confirm_candidates);
+  }
   if (row != nullptr) {
     h += fmt::format("# Forward over {:g} s from standstill: {} m/s (min {}, max {}), {} falls in {} runs.\n",
                      o.speed_window_s, number(row->forward_10s_mps), number(row->min_mps), number(row->max_mps),
@@ -343,7 +349,8 @@ WalkProgressionResult run_walk_progression(const WalkProgressionOptions& o, cons
       stage.request.seed = o.seed;
       stage.request.trials = o.trials;
       if (s.from != nullptr) {
-        stage.request.from = result.folder / type_dir(type) / s.from;
+        const fs::path from = result.folder / type_dir(type) / s.from;
+        stage.request.from = o.confirm_candidates > 0 ? confirmed_file(from) : from;
       } else {
         stage.request.initial = type_set_values(type, s.set, opt::load_task_file(task_file).space);
         stage.request.initial_origin = fmt::format("robot type {}'s '{}' walk set", type, s.set);
@@ -361,6 +368,8 @@ WalkProgressionResult run_walk_progression(const WalkProgressionOptions& o, cons
       stage.progress = o.progress;
       stage.evaluator = o.evaluator;
       stage.set_context = o.set_context;
+      stage.confirm_candidates = o.confirm_candidates;
+      stage.confirm_trials = o.confirm_trials;
       LearnedSet l;
       l.stage = &s;
       l.folder = stage.folder;
@@ -382,7 +391,10 @@ WalkProgressionResult run_walk_progression(const WalkProgressionOptions& o, cons
                                {"best_fitness", maybe(l.outcome.best_fitness)},
                                {"evaluations", l.outcome.evaluations},
                                {"trials", l.outcome.trials},
-                               {"stopped", l.outcome.stopped}});
+                               {"stopped", l.outcome.stopped},
+                               {"confirmed_fitness", l.outcome.confirmed ? maybe(l.outcome.confirmed_fitness) : nlohmann::json()},
+                               {"confirmed_successes", l.outcome.confirmed_successes},
+                               {"confirm_trials", o.confirm_trials}});
       learned.push_back(std::move(l));
       ++done_stages;
     }
@@ -440,6 +452,8 @@ WalkProgressionResult run_walk_progression(const WalkProgressionOptions& o, cons
   j["seed"] = o.seed;
   j["jobs"] = o.evaluator != nullptr ? o.evaluator->workers() : jobs;
   j["iterations"] = o.iterations;
+  j["confirm_candidates"] = o.confirm_candidates;
+  j["confirm_trials"] = o.confirm_trials;
   j["budget_s"] = o.budget_s;
   j["speed_runs"] = o.speed_runs;
   j["speed_window_s"] = o.speed_window_s;

@@ -54,6 +54,10 @@ struct WalkProgressionOptions {
   int trials = 0;                 // per candidate; 0: each task file's
   int jobs = 0;                   // local worker processes; 0: every core
   std::uint64_t seed = 1;
+  // Each stage's result: the best mean of its confirm_candidates best candidates on confirm_trials fresh
+  // seeds (task_run.hpp's confirmation), what the next stages hold and start from; 0: the run's best.
+  int confirm_candidates = 5;
+  int confirm_trials = 10;
   int speed_runs = 10;            // timing runs per set
   double speed_window_s = 10.0;   // the paper's ten seconds
   std::filesystem::path out;      // default runs/walk-progression-<date>-<time>-s<seed>

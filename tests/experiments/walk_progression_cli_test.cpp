@@ -7,6 +7,8 @@
 // Bad flags exit 2 with a message naming the flag.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <toml++/toml.h>
 
 #include <cmath>
@@ -88,9 +90,25 @@ TEST(WalkProgressionCli, QuickRunsEndToEnd) {
   EXPECT_DOUBLE_EQ(j["sets"][2]["paper_mps"].get<double>(), 0.71);
   EXPECT_DOUBLE_EQ(j["sets"][2]["target_mps"].get<double>(), 1.0);
 
-  // The stages: sprint and positioning start from goToTarget's best and hold the earlier bests.
-  const nlohmann::json t = read_json(out / "type0" / "goToTarget" / "summary.json");
-  const nlohmann::json s = read_json(out / "type0" / "sprint" / "summary.json");
+  // Each stage's result is confirmed (--quick: its 2 best candidates on 1 fresh seed): the run's best is
+  // among them, and the chosen one has the best mean.
+  for (const char* stage : {"goToTarget", "sprint", "positioning"}) {
+    const nlohmann::json summary = read_json(out / "type0" / stage / "summary.json");
+    const nlohmann::json confirmed = read_json(out / "type0" / stage / "confirmed.json");
+    ASSERT_EQ(confirmed["candidates"].size(), 2u) << stage;
+    EXPECT_EQ(confirmed["trials"], 1) << stage;
+    EXPECT_DOUBLE_EQ(confirmed["candidates"][0]["run_fitness"].get<double>(), summary["best_fitness"].get<double>())
+        << stage;
+    EXPECT_GE(confirmed["candidates"][0]["run_fitness"].get<double>(),
+              confirmed["candidates"][1]["run_fitness"].get<double>()) << stage;
+    double best_mean = -1e9;
+    for (const nlohmann::json& c : confirmed["candidates"]) best_mean = std::max(best_mean, c["mean"].get<double>());
+    EXPECT_DOUBLE_EQ(confirmed["fitness"].get<double>(), best_mean) << stage;
+    EXPECT_EQ(confirmed["params"].size(), summary["params"].size()) << stage;
+  }
+  // The stages: sprint and positioning start from goToTarget's confirmed result and hold the earlier ones.
+  const nlohmann::json t = read_json(out / "type0" / "goToTarget" / "confirmed.json");
+  const nlohmann::json s = read_json(out / "type0" / "sprint" / "confirmed.json");
   const nlohmann::json sprint_search = read_json(out / "type0" / "sprint" / "search.json");
   for (const auto& [name, value] : sprint_search["initial"].items()) {
     EXPECT_DOUBLE_EQ(value.get<double>(), t["params"][name].get<double>()) << name;
@@ -174,6 +192,10 @@ TEST(WalkProgressionCli, BadFlagsExitTwoNamingThem) {
   const auto type = kicklab::testing::run_command(kicklab_binary() + " experiment walk-progression --type 7 2>&1");
   EXPECT_NE(type.status, 0) << type.out;
   EXPECT_NE(type.out.find("--type"), std::string::npos) << type.out;
+  const auto confirm =
+      kicklab::testing::run_command(kicklab_binary() + " experiment walk-progression --confirm-trials 0 2>&1");
+  EXPECT_NE(confirm.status, 0) << confirm.out;
+  EXPECT_NE(confirm.out.find("--confirm-trials"), std::string::npos) << confirm.out;
 }
 
 }  // namespace
