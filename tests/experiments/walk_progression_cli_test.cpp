@@ -110,8 +110,10 @@ TEST(WalkProgressionCli, QuickRunsEndToEnd) {
   const nlohmann::json t = read_json(out / "type0" / "goToTarget" / "confirmed.json");
   const nlohmann::json s = read_json(out / "type0" / "sprint" / "confirmed.json");
   const nlohmann::json sprint_search = read_json(out / "type0" / "sprint" / "search.json");
-  for (const auto& [name, value] : sprint_search["initial"].items()) {
-    EXPECT_DOUBLE_EQ(value.get<double>(), t["params"][name].get<double>()) << name;
+  // (sprint searches more than goToTarget learned: those start from the task file's values.)
+  for (const auto& [name, value] : t["params"].items()) {
+    ASSERT_TRUE(sprint_search["initial"].contains(name)) << name;
+    EXPECT_DOUBLE_EQ(sprint_search["initial"][name].get<double>(), value.get<double>()) << name;
   }
   const toml::table sprint_task = toml::parse_file((out / "type0" / "sprint" / "task.toml").string());
   const toml::table held = toml::parse(sprint_task["settings"]["held_layers"]["initial"].value_or(std::string()));
@@ -132,7 +134,9 @@ TEST(WalkProgressionCli, QuickRunsEndToEnd) {
     const fs::path layer = out / "walk" / "type0" / (std::string(set) + ".toml");
     ASSERT_TRUE(fs::exists(layer)) << layer;
     const toml::table l = toml::parse_file(layer.string());
-    EXPECT_EQ(l.size(), t["params"].size()) << set;
+    // Every parameter its stage searched.
+    const char* stage = set == std::string("initial") ? "goToTarget" : set;
+    EXPECT_EQ(l.size(), read_json(out / "type0" / stage / "confirmed.json")["params"].size()) << set;
     std::ifstream text_in(layer);
     const std::string text((std::istreambuf_iterator<char>(text_in)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("walk-progression --quick"), std::string::npos) << text;  // the command that made it
