@@ -205,6 +205,14 @@ namespace {
 // courses they were not selected on.
 constexpr std::uint64_t kConfirmSeedSalt = 0x636f6e6669726dULL;  // "confirm"
 
+// The stage's evaluator: the shared one told the stage's context, else `jobs` local workers kept in `local`.
+opt::Evaluator& stage_evaluator(const StageRequest& stage, const PreparedRun& run,
+                                std::optional<opt::LocalPoolEvaluator>& local) {
+  if (stage.evaluator == nullptr) return local.emplace(run.trial(), stage.jobs);
+  if (stage.set_context) stage.set_context(stage_context(stage.folder));
+  return *stage.evaluator;
+}
+
 // Re-evaluates the run's best candidates (StageRequest::confirm_*); false when stopped.
 bool confirm_stage(const StageRequest& stage, const std::atomic<bool>& stop, StageOutcome& out) {
   const fs::path file = confirmed_file(stage.folder);
@@ -250,12 +258,7 @@ bool confirm_stage(const StageRequest& stage, const std::atomic<bool>& stop, Sta
                candidates.size(), stage.confirm_trials);
   }
   std::optional<opt::LocalPoolEvaluator> local;
-  opt::Evaluator* evaluator = stage.evaluator;
-  if (evaluator == nullptr) {
-    evaluator = &local.emplace(run.trial(), stage.jobs);
-  } else if (stage.set_context) {
-    stage.set_context(stage_context(stage.folder));
-  }
+  opt::Evaluator* evaluator = &stage_evaluator(stage, run, local);
   const std::optional<opt::BatchResult> batch = evaluator->evaluate(candidates, run.seed ^ kConfirmSeedSalt, &stop);
   if (!batch) return false;
   nlohmann::json rows = nlohmann::json::array();
@@ -311,12 +314,7 @@ StageOutcome run_stage(const StageRequest& stage, const std::atomic<bool>& stop)
     PreparedRun run = prepare_task_run(request);
     if (!resume) write_run_files(run, stage.folder);
     std::optional<opt::LocalPoolEvaluator> local;
-    opt::Evaluator* evaluator = stage.evaluator;
-    if (evaluator == nullptr) {
-      evaluator = &local.emplace(run.trial(), stage.jobs);
-    } else if (stage.set_context) {
-      stage.set_context(stage_context(stage.folder));
-    }
+    opt::Evaluator* evaluator = &stage_evaluator(stage, run, local);
     opt::RunConfig config;
     config.folder = stage.folder;
     config.seed = run.seed;
