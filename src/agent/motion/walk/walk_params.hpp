@@ -52,7 +52,7 @@ struct WalkParams {
   // kicklab's addition: the swing foot's path in time over its moving window, 0 = a raised cosine (starts
   // and ends at rest, the release's smooth swing; peak speed pi/2 times the mean), 1 = constant speed
   // (peak = mean), between: a blend. The hip pitch motor saturates at 6.14 rad/s: with a raised cosine a
-  // step of 12 cm in 0.07 s asks for about 8.6 rad/s at mid-swing, so the foot lands short of its step.
+  // step of 12 cm in 0.07 s asks for about 8.6 rad/s at mid-swing, and the joint lags its target there.
   double swing_shape = 0.0;
   // kicklab's addition: asked to stop, the walk keeps stepping until every smoothed step is within this
   // fraction of its maximum (0: until they have decayed to nothing; 1: at the next phase switch).
