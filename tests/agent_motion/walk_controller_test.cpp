@@ -91,6 +91,49 @@ TEST(WalkController, ASetChangeBlendsOverTheBlendTime) {
   EXPECT_EQ(f.walker.set(), "sprint");
 }
 
+// The release's direct joint gains (balance_*): with the torso leaning, both legs' hip pitch and knee move by
+// their gain times the pitch, hip roll and ankle roll by theirs times the roll, on top of the same targets
+// without them; only while walking.
+TEST(WalkController, BalanceGainsOffsetTheLegJointsByTheLean) {
+  const auto targets = [](double gain, bool walk) {
+    walk::WalkSets sets = walk::load_walk_sets(0);
+    walk::WalkParams& p = sets.at("initial");
+    p.balance_hip_pitch = gain;
+    p.balance_knee_pitch = -2.0 * gain;
+    p.balance_hip_roll = 3.0 * gain;
+    p.balance_ankle_roll = -gain;
+    // No COM feedback: it measures the previous targets, which the gains change.
+    p.pid_com_x = p.pid_com_y = p.pid_arm_x = p.pid_arm_y = 0.0;
+    p.max_normal_com_error = 1e3;
+    p.max_acceptable_com_error = 2e3;
+    const robot::RobotModel model = robot::load_nao(0);
+    WalkController walker(model, load_agent_parameters(0), sets);
+    JointRequest request;
+    request.resize(model.joints.size());
+    BodyState body;
+    body.joint_angles.assign(model.joints.size(), 0.0);
+    body.up = Eigen::Vector3d(-0.05, -0.1, 1.0).normalized();  // leaning forward and right
+    const WalkCommand command = walk ? WalkCommand{1.0, 0.0, 0.0, "initial"} : WalkCommand{};
+    for (int i = 0; i < 5; ++i) walker.update(command, body, kCycle, request);
+    return request.target;
+  };
+  const robot::RobotModel model = robot::load_nao(0);
+  const double pitch = std::atan2(0.1, 1.0), roll = std::atan2(0.05, 1.0);
+  const std::vector<double> plain = targets(0.0, true), balanced = targets(0.4, true);
+  for (const robot::LegSide side : {robot::LegSide::Left, robot::LegSide::Right}) {
+    const auto leg = robot::leg_joints(model, side);
+    EXPECT_NEAR(balanced[leg[0]] - plain[leg[0]], 0.0, 1e-12);
+    EXPECT_NEAR(balanced[leg[1]] - plain[leg[1]], 1.2 * roll, 1e-9);
+    EXPECT_NEAR(balanced[leg[2]] - plain[leg[2]], 0.4 * pitch, 1e-9);
+    EXPECT_NEAR(balanced[leg[3]] - plain[leg[3]], -0.8 * pitch, 1e-9);
+    EXPECT_NEAR(balanced[leg[4]] - plain[leg[4]], 0.0, 1e-12);
+    EXPECT_NEAR(balanced[leg[5]] - plain[leg[5]], -0.4 * roll, 1e-9);
+  }
+  // Standing: no feedback.
+  const std::vector<double> stand_plain = targets(0.0, false), stand_balanced = targets(0.4, false);
+  for (std::size_t j = 0; j < stand_plain.size(); ++j) EXPECT_DOUBLE_EQ(stand_plain[j], stand_balanced[j]) << j;
+}
+
 TEST(WalkController, EveryGaitOfEverySetIsWithinReachForEveryType) {
   constexpr double kMaxReachError = 0.01;  // m
   double worst = 0.0;

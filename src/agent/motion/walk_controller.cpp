@@ -160,7 +160,15 @@ void WalkController::update(const WalkCommand& command, const BodyState& body, d
     const robot::LegIkResult ik = robot::solve_leg_ik_with_yaw_pitch(model_, side, foot, output_.groin);
     unreachable = unreachable || !ik.reachable;
     max_ik_error_ = std::max(max_ik_error_, ik.position_error);
-    for (std::size_t i = 0; i < joints.size(); ++i) drive(joints[i], ik.angles[i]);
+    std::array<double, 6> angles = ik.angles;
+    if (output_.walking) {
+      // Leg joint order (robot/leg_ik.hpp): yaw-pitch, hip roll, hip pitch, knee, ankle pitch, ankle roll.
+      angles[1] += p.balance_hip_roll * roll;
+      angles[2] += p.balance_hip_pitch * pitch;
+      angles[3] += p.balance_knee_pitch * pitch;
+      angles[5] += p.balance_ankle_roll * roll;
+    }
+    for (std::size_t i = 0; i < joints.size(); ++i) drive(joints[i], angles[i]);
   };
   set_leg(robot::LegSide::Left, left_foot, left_leg_);
   set_leg(robot::LegSide::Right, right_foot, right_leg_);

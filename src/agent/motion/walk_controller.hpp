@@ -14,7 +14,10 @@
 //   (FK of the targets sent one cycle earlier, the release's com_measurement_delay), less
 //   default_com_pos_x forward. Its forward component averaged over the last 20 cycles slows the steps
 //   (WalkRequest::com_error); the last error times pid_com_x / pid_com_y moves the feet under it; times
-//   pid_arm_x / pid_arm_y (degrees per mm, the release's units) offsets shoulder pitch / roll.
+//   pid_arm_x / pid_arm_y (degrees per mm, the release's units) offsets shoulder pitch / roll;
+// - joints (the release's "HTWK closed loop", its balance_* keys): after the IK, both legs' hip pitch and
+//   knee get balance_hip_pitch / balance_knee_pitch times the torso's pitch, their hip roll and ankle roll
+//   balance_hip_roll / balance_ankle_roll times its roll (rad per rad; the two legs' axes are parallel).
 //
 // Parameter sets: the command names one (walk_sets.hpp); a change blends the parameters from the values in
 // use to the new set's over "walk.set_blend_s" seconds (a raised cosine), so the gait never jumps.

@@ -21,7 +21,7 @@ struct Key {
 
 constexpr double kUnit = 1.0;
 
-const std::array<Key, 33> kKeys = {{
+const std::array<Key, 37> kKeys = {{
     {"max_step_size_angle", &WalkParams::max_step_size_angle, kUnit},
     {"max_step_size_x", &WalkParams::max_step_size_x, kMillimetre},
     {"max_step_size_y", &WalkParams::max_step_size_y, kMillimetre},
@@ -49,6 +49,10 @@ const std::array<Key, 33> kKeys = {{
     {"pid_com_z", &WalkParams::pid_com_z, kUnit},
     {"pid_arm_x", &WalkParams::pid_arm_x, kUnit},
     {"pid_arm_y", &WalkParams::pid_arm_y, kUnit},
+    {"balance_hip_pitch", &WalkParams::balance_hip_pitch, kUnit},
+    {"balance_knee_pitch", &WalkParams::balance_knee_pitch, kUnit},
+    {"balance_hip_roll", &WalkParams::balance_hip_roll, kUnit},
+    {"balance_ankle_roll", &WalkParams::balance_ankle_roll, kUnit},
     {"foot_separation", &WalkParams::foot_separation, kMillimetre},
     {"joint_scale", &WalkParams::joint_scale, kUnit},
     {"joint_feedforward", &WalkParams::joint_feedforward, kUnit},

@@ -39,6 +39,11 @@ struct WalkParams {
   double pid_com_z = 0.0;
   double pid_arm_x = 0.0;
   double pid_arm_y = 0.0;
+  // The release's "HTWK closed loop": leg joint offsets per rad of the torso's pitch / roll (walk_controller.hpp).
+  double balance_hip_pitch = 0.0;
+  double balance_knee_pitch = 0.0;
+  double balance_hip_roll = 0.0;
+  double balance_ankle_roll = 0.0;
   double foot_separation = 0.0;  // m, lateral distance between the feet when standing
   // kicklab's addition: multiplies the leg and arm joint PID gains while walking (1 = the joint
   // controller's own gains; the release's walk ran at its fixed P).
