@@ -17,6 +17,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,8 @@ struct BenchWalkArgs {
 struct WalkFigures {
   double forward_10s = 0.0, best_forward = 0.0, backward = 0.0, side = 0.0, turn_dps = 0.0;
   int runs = 0, falls = 0;
+  int self_collisions = 0;                 // self-collision fouls over every run (each freezes joints 1 s)
+  std::set<std::string> collision_pairs;   // the body pairs that collided in them
 };
 
 WalkFigures measure(const BenchWalkArgs& a, int type, const std::string& set) {
@@ -64,6 +67,8 @@ WalkFigures measure(const BenchWalkArgs& a, int type, const std::string& set) {
     tasks::WalkRunResult r = tasks::run_walk(c);
     ++f.runs;
     if (r.fell) ++f.falls;
+    f.self_collisions += r.self_collisions;
+    f.collision_pairs.insert(r.self_collision_pairs.begin(), r.self_collision_pairs.end());
     return r;
   };
   const auto run = [&](agent::WalkCommand command, double seconds) {
@@ -79,7 +84,6 @@ WalkFigures measure(const BenchWalkArgs& a, int type, const std::string& set) {
   f.backward = -tasks::forward_distance(run({-1.0, 0.0, 0.0}, window), 0.0, window) / window;
   f.side = tasks::side_distance(run({0.0, 1.0, 0.0}, window), 0.0, window) / window;
   f.turn_dps = tasks::turned(run({0.0, 0.0, 1.0}, window), 0.0, window) / window * 180.0 / std::numbers::pi;
-  // A course of seeded random commands (each held 1-2 s, stops included): only its falls count.
   // A course of seeded random commands (each held 1-2 s, stops included): only its falls count.
   run_segments(tasks::random_walk_segments(a.seed, 2.0 * window, set), 2.0 * window);
   return f;
@@ -108,7 +112,9 @@ int run_bench_walk(const BenchWalkArgs& a) {
                          {"side_mps", f.side},
                          {"turn_dps", f.turn_dps},
                          {"runs", f.runs},
-                         {"falls", f.falls}});
+                         {"falls", f.falls},
+                         {"self_collisions", f.self_collisions},
+                         {"self_collision_pairs", f.collision_pairs}});
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -122,14 +128,15 @@ int run_bench_walk(const BenchWalkArgs& a) {
   } else {
     fmt::print("walk benchmark, seed {}{} (target for 'initial': forward >= 0.4 m/s, no fall)\n", a.seed,
                a.quick ? " (quick: 2 s windows)" : "");
-    fmt::print("  {:>4} {:<12} {:>9} {:>9} {:>9} {:>7} {:>8} {:>6}\n", "type", "set", "fwd10 m/s", "best m/s",
-               "back m/s", "side", "turn d/s", "falls");
+    fmt::print("  {:>4} {:<12} {:>9} {:>9} {:>9} {:>7} {:>8} {:>6} {:>8}\n", "type", "set", "fwd10 m/s", "best m/s",
+               "back m/s", "side", "turn d/s", "falls", "selfcoll");
     for (const auto& r : results) {
-      fmt::print("  {:>4} {:<12} {:>9.3f} {:>9.3f} {:>9.3f} {:>7.3f} {:>8.1f} {:>3}/{}\n", r["type"].get<int>(),
+      fmt::print("  {:>4} {:<12} {:>9.3f} {:>9.3f} {:>9.3f} {:>7.3f} {:>8.1f} {:>3}/{} {:>8}\n", r["type"].get<int>(),
                  r["set"].get<std::string>(), r["forward_10s_mps"].get<double>(),
                  r["best_forward_mps"].get<double>(), r["backward_mps"].get<double>(),
                  r["side_mps"].get<double>(), r["turn_dps"].get<double>(), r["falls"].get<int>(),
-                 r["runs"].get<int>());
+                 r["runs"].get<int>(), r["self_collisions"].get<int>());
+      for (const auto& pair : r["self_collision_pairs"]) fmt::print("         self-collision: {}\n", pair.get<std::string>());
     }
     fmt::print("  {:.1f} s wall\n", wall);
   }
@@ -144,7 +151,7 @@ void register_bench_walk_command(CLI::App& bench) {
   CLI::App* walk = bench.add_subcommand(
       "walk", "the walk's figures per robot type and parameter set: forward, backward, side, turn, falls");
   walk->add_flag("--json", a->json,
-                 "print {\"results\": [{type, set, forward_10s_mps, best_forward_mps, side_mps, turn_dps, falls, "
+                 "print {\"results\": [{type, set, forward_10s_mps, best_forward_mps, side_mps, turn_dps, falls, self_collisions, "
                  "...}]}");
   walk->add_flag("--quick", a->quick, "2 s windows instead of 10 s: checks that it runs");
   walk->add_option("--type", a->types, "robot types (repeatable)")->check(CLI::Range(0, 4));

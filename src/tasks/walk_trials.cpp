@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <set>
 #include <stdexcept>
 
 #include "agent/agent.hpp"
@@ -125,8 +126,14 @@ WalkRunResult run_walk(const WalkRunConfig& config) {
   double unwrapped = heading_of(sim.world().torso_pose(robot));
   double last = unwrapped;
   bool was_getting_up = false;
+  const std::size_t fouls_before = sim.referee().fouls().size();
+  std::set<std::string> pairs;
   for (long i = 0; i <= cycles; ++i) {
     if (i > 0) sim.cycle();
+    const referee::SelfCollisionReferee& self = sim.referee().self_collision_referee();
+    for (const auto& [a, b] : self.last_collisions(protocol::Side::Left, 1)) {
+      pairs.insert(sim.world().model(robot).bodies[a].name + "/" + sim.world().model(robot).bodies[b].name);
+    }
     const Eigen::Isometry3d torso = sim.world().torso_pose(robot);
     const double h = heading_of(torso);
     double d = h - last;
@@ -147,6 +154,11 @@ WalkRunResult run_walk(const WalkRunConfig& config) {
     if (config.stop_after_fall && result.fell && t > result.fall_time + kAfterFall) break;
   }
   result.ik_unreachable_cycles = agent.motion().walk().unreachable_cycles();
+  const std::vector<referee::Foul>& fouls = sim.referee().fouls();
+  for (std::size_t f = fouls_before; f < fouls.size(); ++f) {
+    if (fouls[f].type == referee::FoulType::SelfCollision) ++result.self_collisions;
+  }
+  result.self_collision_pairs.assign(pairs.begin(), pairs.end());
   return result;
 }
 

@@ -78,6 +78,10 @@ struct WalkRunResult {
   std::vector<WalkSample> track;     // every cycle of the task (until the fall, then 1 s more)
   long ik_unreachable_cycles = 0;    // cycles the walk asked for a foot pose out of reach
   int getups_started = 0;            // get-ups the agent started (falls it detected)
+  // Self-collision fouls the referee called on the robot during the task (each freezes joints for 1 s),
+  // and the body pairs (model body names, "a/b") it saw colliding in them.
+  int self_collisions = 0;
+  std::vector<std::string> self_collision_pairs;
 };
 
 WalkRunResult run_walk(const WalkRunConfig& config);
