@@ -32,8 +32,7 @@ using DistanceTable = std::array<std::array<double, kMax>, kMax>;  // [player][r
 // Exact double comparisons: a strict weak order, which the dynamic programme's correctness needs.
 int compare_costs(const double* a, const double* b, int k) {
   for (int i = 0; i < k; ++i) {
-    if (a[i] < b[i]) return -1;
-    if (b[i] < a[i]) return 1;
+    if (a[i] != b[i]) return a[i] < b[i] ? -1 : 1;
   }
   return 0;
 }
@@ -89,12 +88,17 @@ std::vector<int> to_vector(const Mapping& m, int n) {
   return {m.role_of_player.begin(), m.role_of_player.begin() + n};
 }
 
-// `base` (k players on roles 0..k-1) plus `player` on role k: the distance merged into the decreasing tuple.
+// `base` (k players on roles 0..k-1) plus `player` on role k: the distance merged into the decreasing tuple,
+// branch-free (entry i is the larger of base[i] and the smaller of base[i-1] and the new distance).
 void extend(const Mapping& base, int k, double distance, int player, Mapping& out) {
-  int i = 0;
-  for (; i < k && base.cost[i] >= distance; ++i) out.cost[i] = base.cost[i];
-  out.cost[i] = distance;
-  for (; i < k; ++i) out.cost[i + 1] = base.cost[i];
+  const double* b = base.cost.data();
+  if (k == 0) {
+    out.cost[0] = distance;
+  } else {
+    out.cost[0] = std::max(b[0], distance);
+    for (int i = 1; i < k; ++i) out.cost[i] = std::max(b[i], std::min(b[i - 1], distance));
+    out.cost[k] = std::min(b[k - 1], distance);
+  }
   out.role_of_player = base.role_of_player;
   out.role_of_player[player] = static_cast<std::int8_t>(k);
 }
@@ -115,19 +119,17 @@ std::vector<int> role_assignment(std::span<const Eigen::Vector2d> players,
   const std::uint32_t all = (1u << n) - 1;
   const auto best = std::make_unique_for_overwrite<Mapping[]>(all + 1);
   best[0].role_of_player.fill(-1);
-  Mapping candidate{};
+  // A set's k candidates are built first, then the best is chosen by index and copied once.
+  std::array<Mapping, kMax> candidates{};
   for (std::uint32_t set = 1; set <= all; ++set) {
     const int k = std::popcount(set);
-    Mapping& out = best[set];
-    bool first = true;
-    for (std::uint32_t left = set; left != 0; left &= left - 1) {
+    int count = 0, chosen = 0;
+    for (std::uint32_t left = set; left != 0; left &= left - 1, ++count) {
       const int a = std::countr_zero(left);
-      extend(best[set & ~(1u << a)], k - 1, d[a][k - 1], a, candidate);
-      if (first || precedes(candidate, out, k, n)) {
-        out = candidate;
-        first = false;
-      }
+      extend(best[set & ~(1u << a)], k - 1, d[a][k - 1], a, candidates[count]);
+      chosen = precedes(candidates[count], candidates[chosen], k, n) ? count : chosen;
     }
+    best[set] = candidates[chosen];
   }
   return to_vector(best[all], n);
 }
