@@ -348,6 +348,7 @@ void register_bench_command(CLI::App& app) {
   register_bench_walk_command(*bench);
   register_bench_opt_command(*bench);
   register_bench_kick_command(*bench);
+  register_bench_roles_command(*bench);
 
   auto ag = std::make_shared<BenchAgentArgs>();
   CLI::App* agent = bench->add_subcommand(

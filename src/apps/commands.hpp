@@ -13,6 +13,8 @@ void register_bench_walk_command(CLI::App& bench);
 void register_bench_opt_command(CLI::App& bench);
 // `kicklab bench kick` (cmd_bench_kick.cpp), registered by the bench command.
 void register_bench_kick_command(CLI::App& bench);
+// `kicklab bench roles` (cmd_bench_roles.cpp), registered by the bench command.
+void register_bench_roles_command(CLI::App& bench);
 
 // Ends a subcommand's callback with its exit code: a non-zero code is thrown as CLI::RuntimeError, which
 // main's CLI11_PARSE turns into the process's exit code (no global state).
