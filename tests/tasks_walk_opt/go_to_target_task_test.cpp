@@ -181,7 +181,7 @@ TEST(GoToTargetTask, ShortCourseOnTheSimulator) {
 // legs, so shorter sprint steps progress less).
 TEST(GoToTargetTask, SprintFileLearnsTheSprintSetWithTheOtherHeld) {
   const std::filesystem::path path = std::filesystem::path(KICKLAB_DATA_DIR) / "opt/tasks/sprint.toml";
-  const std::string text = replaced(read_text(path), "duration_s = 30.0", "duration_s = 12.0");
+  const std::string text = replaced(read_text(path), "duration_s = 24.0", "duration_s = 12.0");
   const opt::TaskFile file = opt::parse_task_file(text, path.string());
   auto task = make_go_to_target_task(file);
   EXPECT_EQ(task->settings().learned_set, "sprint");
@@ -200,17 +200,18 @@ TEST(GoToTargetTask, SprintFileLearnsTheSprintSetWithTheOtherHeld) {
   EXPECT_GT(sprint.progress_m, 1.0);
   EXPECT_NE(short_sprint.progress_m, sprint.progress_m);
 
-  // A held layer (an earlier stage's goToTarget set) reaches the held set: with its steps cut to 60 mm the
-  // same sprint candidate walks the course's turns and short legs slower.
+  // A held layer (an earlier stage's goToTarget set) reaches the held set: with its steps cut to 20 mm and
+  // its turn to 0.02 rad the same sprint candidate hardly turns toward a new target (the sprint set takes
+  // over only within 15 degrees of it), so it makes less progress.
   const std::string held = replaced(text, "noise = true",
-                                    "noise = true\nheld_layers = { initial = \"max_step_size_x = 60.0\\n"
-                                    "max_step_size_angle = 0.3\" }");
+                                    "noise = true\nheld_layers = { initial = \"max_step_size_x = 20.0\\n"
+                                    "max_step_size_angle = 0.02\" }");
   const opt::TaskFile held_file = opt::parse_task_file(held, path.string());
   auto held_task = make_go_to_target_task(held_file);
   EXPECT_EQ(held_task->settings().held_layers.size(), 1u);
   x[step_x] = 128.0;
   const GoToTargetResult slow_held = held_task->run(x, 3);
-  std::printf("sprint set with a 60 mm goToTarget set held: progress %.3f\n", slow_held.progress_m);
+  std::printf("sprint set with a 20 mm goToTarget set held: progress %.3f\n", slow_held.progress_m);
   EXPECT_LT(slow_held.progress_m, sprint.progress_m - 0.3);
 }
 
