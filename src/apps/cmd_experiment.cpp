@@ -280,7 +280,11 @@ void register_experiment_command(CLI::App& app) {
                    "the experiment folder (default runs/walk-progression-<date>-<time>-s<seed>); an interrupted one "
                    "is continued");
   walk->add_flag("--install", w->options.install,
-                 "also write the learned sets into data/params/walk/type<N>/ (the agent's walk from then on)");
+                 "also write the learned sets into data/params/walk/type<N>/ (the agent's walk from then on), those that "
+                 "fell in no timing run and none of their other walks");
+  walk->add_flag("--force-install", w->options.force_install,
+                 "install a learned set even when it fell in a timing run or in its other walks (backward, "
+                 "sideways, turning, random commands)");
   walk->add_option("--install-dir", w->install_dir,
                    "write the learned sets into DIR/type<N>/ instead of data/params/walk (implies --install)");
   walk->add_option("--games", w->options.games,

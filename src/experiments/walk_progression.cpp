@@ -116,6 +116,8 @@ std::string learned_header(const WalkProgressionOptions& o, int type, const Lear
     h += fmt::format("# Forward over {:g} s from standstill: {} m/s (min {}, max {}), {} falls in {} runs.\n",
                      o.speed_window_s, number(row->forward_10s_mps), number(row->min_mps), number(row->max_mps),
                      row->falls, row->runs);
+    h += fmt::format("# Backward, sideways, turning and random commands: {} falls in {} runs.\n", row->other_falls,
+                     row->other_runs);
   }
   return h;
 }
@@ -130,8 +132,10 @@ WalkSetRow timed_row(const WalkProgressionOptions& o, int type, const std::strin
   c.runs = o.speed_runs;
   c.seed = o.seed ^ kTimingSeedSalt;
   tasks::ForwardSpeed f;
+  tasks::WalkRobustness w;
   try {
     f = tasks::forward_from_standstill(c);
+    w = tasks::walk_robustness(c);
   } catch (const std::exception& e) {
     throw opt::OptError(fmt::format("walk-progression: timing type {} set {}: {}", type, name, e.what()));
   }
@@ -143,6 +147,9 @@ WalkSetRow timed_row(const WalkProgressionOptions& o, int type, const std::strin
   r.max_mps = f.max_mps;
   r.falls = f.falls;
   r.runs = f.runs;
+  r.other_falls = w.falls;
+  r.other_runs = w.runs;
+  r.other_fell = w.fell;
   r.paper_mps = name == "goToTarget" ? kPaperGoToTarget : name == "sprint" ? kPaperSprint : kNaN;
   r.target_mps = name == "sprint" ? (type == 0 ? kSprintTargetType0 : kSprintTargetOthers) : kNaN;
   r.best_fitness = kNaN;
@@ -421,12 +428,24 @@ WalkProgressionResult run_walk_progression(const WalkProgressionOptions& o, cons
   const fs::path install_dir = o.install_dir.empty() ? agent::walk::walk_params_dir() : o.install_dir;
   for (const int type : o.types) {
     for (const LearnedSet& l : learned_by_type[type]) {
-      const WalkSetRow& row = result.rows[row_of.at({type, l.stage->name})];
+      WalkSetRow& row = result.rows[row_of.at({type, l.stage->name})];
       const std::string header = learned_header(o, type, l, &row);
       const fs::path own = result.folder / "walk" / type_dir(type) / (std::string(l.stage->set) + ".toml");
       fs::create_directories(own.parent_path(), ec);
       opt::run_folder::write_atomically(own, learned_set_file(header, l.layer, "", own.string()));
-      if (o.install) {
+      if (o.install && !o.force_install && row.falls + row.other_falls > 0) {
+        // The agent walks every way with its sets: a fast set that falls would cost more than it gains.
+        std::map<std::string, int> by_kind;  // "turn left" -> falls ("turn left seed N" in other_fell)
+        for (const std::string& f : row.other_fell) ++by_kind[f.substr(0, f.find(" seed "))];
+        std::string where;
+        for (const auto& [kind, n] : by_kind) where += fmt::format("{}{} {}", where.empty() ? "" : ", ", kind, n);
+        fmt::print(stderr,
+                   "walk-progression: not installing type {} set '{}': it fell in {} of {} timing runs and {} of "
+                   "{} other walks{}{} (--force-install installs it anyway; it is in {})\n",
+                   type, l.stage->set, row.falls, row.runs, row.other_falls, row.other_runs, where.empty() ? "" : ": ",
+                   where, own.string());
+      } else if (o.install) {
+        row.installed = true;
         const fs::path target = install_dir / type_dir(type) / (std::string(l.stage->set) + ".toml");
         fs::create_directories(target.parent_path(), ec);
         if (ec) throw opt::OptError(target.parent_path().string() + ": cannot create (" + ec.message() + ")");
@@ -468,25 +487,25 @@ WalkProgressionResult run_walk_progression(const WalkProgressionOptions& o, cons
 std::string format_walk_sets(const std::vector<WalkSetRow>& rows) {
   std::string out =
       "walk progression: forward speed over 10 s from standstill [m/s] (kicklab | UT Austin Villa 2011)\n";
-  out += fmt::format("{:>4} {:<12} {:>7} {:>6} {:>6} {:>6} {:>7} {:>9} {:>6} | {:>6}\n", "type", "set", "fwd10", "min",
-                     "max", "falls", "target", "fitness", "evals", "paper");
+  out += fmt::format("{:>4} {:<12} {:>7} {:>6} {:>6} {:>6} {:>7} {:>7} {:>9} {:>6} | {:>6}\n", "type", "set", "fwd10",
+                     "min", "max", "falls", "other", "target", "fitness", "evals", "paper");
   for (const WalkSetRow& r : rows) {
-    out += fmt::format("{:>4} {:<12} {:>7} {:>6} {:>6} {:>3}/{:<2} {:>7} {:>9} {:>6} | {:>6}\n", r.type, r.set,
-                       number(r.forward_10s_mps), number(r.min_mps), number(r.max_mps), r.falls, r.runs,
-                       number(r.target_mps, "{:.2f}"), number(r.best_fitness, "{:.2f}"), r.evaluations,
-                       number(r.paper_mps, "{:.2f}"));
+    out += fmt::format("{:>4} {:<12} {:>7} {:>6} {:>6} {:>3}/{:<2} {:>3}/{:<3} {:>7} {:>9} {:>6} | {:>6}\n", r.type,
+                       r.set, number(r.forward_10s_mps), number(r.min_mps), number(r.max_mps), r.falls, r.runs,
+                       r.other_falls, r.other_runs, number(r.target_mps, "{:.2f}"), number(r.best_fitness, "{:.2f}"),
+                       r.evaluations, number(r.paper_mps, "{:.2f}"));
   }
   return out;
 }
 
 std::string walk_sets_csv(const std::vector<WalkSetRow>& rows) {
-  std::string csv = "type,set,forward_10s_mps,min_mps,max_mps,falls,runs,target_mps,stage,best_fitness,evaluations,"
-                    "paper_mps\n";
+  std::string csv = "type,set,forward_10s_mps,min_mps,max_mps,falls,runs,other_falls,other_runs,target_mps,stage,"
+                    "best_fitness,evaluations,paper_mps\n";
   const auto cell = [](double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : std::string(); };
   for (const WalkSetRow& r : rows) {
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", r.type, r.set, cell(r.forward_10s_mps), cell(r.min_mps),
-                       cell(r.max_mps), r.falls, r.runs, cell(r.target_mps), r.stage, cell(r.best_fitness),
-                       r.evaluations, cell(r.paper_mps));
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.type, r.set, cell(r.forward_10s_mps),
+                       cell(r.min_mps), cell(r.max_mps), r.falls, r.runs, r.other_falls, r.other_runs,
+                       cell(r.target_mps), r.stage, cell(r.best_fitness), r.evaluations, cell(r.paper_mps));
   }
   return csv;
 }
@@ -501,6 +520,10 @@ nlohmann::json walk_sets_json(const std::vector<WalkSetRow>& rows, double wall_s
                     {"max_mps", maybe(r.max_mps)},
                     {"falls", r.falls},
                     {"runs", r.runs},
+                    {"other_falls", r.other_falls},
+                    {"other_runs", r.other_runs},
+                    {"other_fell", r.other_fell},
+                    {"installed", r.installed},
                     {"target_mps", maybe(r.target_mps)},
                     {"paper_mps", maybe(r.paper_mps)},
                     {"stage", r.stage},

@@ -61,7 +61,9 @@ struct WalkProgressionOptions {
   int speed_runs = 10;            // timing runs per set
   double speed_window_s = 10.0;   // the paper's ten seconds
   std::filesystem::path out;      // default runs/walk-progression-<date>-<time>-s<seed>
-  bool install = false;           // also write the learned sets into install_dir/type<N>/
+  bool install = false;           // also write the learned sets into install_dir/type<N>/ (those that fell
+                                  // in no timing run and no other walk, unless force_install)
+  bool force_install = false;
   std::filesystem::path install_dir;  // default <data>/params/walk
   int games = 0;                  // games per comparison (0: none)
   int game_jobs = 0;              // games at the same time; 0: every core
@@ -92,6 +94,12 @@ struct WalkSetRow {
   double min_mps = 0.0, max_mps = 0.0;
   int falls = 0;
   int runs = 0;
+  // The set's other walks (tasks::walk_robustness: backward, sideways, turning, random commands; speed_runs
+  // runs of each over speed_window_s): a set that falls there is not installed without force_install.
+  int other_falls = 0;
+  int other_runs = 0;
+  std::vector<std::string> other_fell;  // "backward seed 3", ...
+  bool installed = false;
   double paper_mps = 0.0;  // NaN where the paper gives no number
   double target_mps = 0.0;  // issue 9's sprint target (1.0 type 0, 0.8 others); NaN for the other sets
   std::string stage;        // "" for initial

@@ -1,33 +1,52 @@
 #include "tasks/walk_speed.hpp"
 
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "tasks/walk_trials.hpp"
 
 namespace kicklab::tasks {
 
+namespace {
+
+void check(const ForwardSpeedConfig& c, const char* what) {
+  if (c.runs < 1) throw std::invalid_argument(std::string(what) + ": runs must be >= 1");
+  if (!(c.window_s > 0.0)) throw std::invalid_argument(std::string(what) + ": window_s must be > 0");
+}
+
+// Run i of the set: `segments` from a seeded start (position +-0.5 m, heading +-30 deg, settle +-0.3 s).
+WalkRunResult seeded_run(const ForwardSpeedConfig& c, int i, std::vector<WalkSegment> segments) {
+  WalkRunConfig run;
+  run.robot_type = c.robot_type;
+  run.seed = c.seed + static_cast<std::uint64_t>(i);
+  run.duration = c.window_s;
+  run.start_spread = 0.5;
+  run.heading_spread_deg = 30.0;
+  run.settle_spread = 0.3;
+  run.walk_files = c.walk_files;
+  run.walk_set_layers = c.walk_set_layers;
+  run.data_dir = c.data_dir;
+  run.task = [segments = std::move(segments)] { return std::make_unique<ScriptedWalk>(segments); };
+  return run_walk(run);
+}
+
+agent::WalkCommand command(double forward, double side, double turn, const std::string& set) {
+  agent::WalkCommand c{forward, side, turn};
+  c.set = set;
+  return c;
+}
+
+}  // namespace
+
 ForwardSpeed forward_from_standstill(const ForwardSpeedConfig& c) {
-  if (c.runs < 1) throw std::invalid_argument("forward_from_standstill: runs must be >= 1");
-  if (!(c.window_s > 0.0)) throw std::invalid_argument("forward_from_standstill: window_s must be > 0");
+  check(c, "forward_from_standstill");
   ForwardSpeed f;
   for (int i = 0; i < c.runs; ++i) {
-    WalkRunConfig run;
-    run.robot_type = c.robot_type;
-    run.seed = c.seed + static_cast<std::uint64_t>(i);
-    run.duration = c.window_s;
-    run.start_spread = 0.5;
-    run.heading_spread_deg = 30.0;
-    run.settle_spread = 0.3;
-    run.walk_files = c.walk_files;
-    run.walk_set_layers = c.walk_set_layers;
-    run.data_dir = c.data_dir;
-    agent::WalkCommand forward{1.0, 0.0, 0.0};
-    forward.set = c.set;
-    const std::vector<WalkSegment> segments{{c.window_s, forward}};
-    run.task = [segments] { return std::make_unique<ScriptedWalk>(segments); };
-    const WalkRunResult r = run_walk(run);
+    const WalkRunResult r = seeded_run(c, i, {{c.window_s, command(1.0, 0.0, 0.0, c.set)}});
     const double speed = forward_distance(r, 0.0, c.window_s) / c.window_s;
     f.speeds_mps.push_back(speed);
     f.falls += r.fell ? 1 : 0;
@@ -38,6 +57,35 @@ ForwardSpeed forward_from_standstill(const ForwardSpeedConfig& c) {
   f.min_mps = *std::min_element(f.speeds_mps.begin(), f.speeds_mps.end());
   f.max_mps = *std::max_element(f.speeds_mps.begin(), f.speeds_mps.end());
   return f;
+}
+
+WalkRobustness walk_robustness(const ForwardSpeedConfig& c) {
+  check(c, "walk_robustness");
+  struct Way {
+    const char* name;
+    double forward, side, turn;
+  };
+  constexpr std::array<Way, 5> kWays{{{"backward", -1.0, 0.0, 0.0},
+                                      {"left", 0.0, 1.0, 0.0},
+                                      {"right", 0.0, -1.0, 0.0},
+                                      {"turn left", 0.0, 0.0, 1.0},
+                                      {"turn right", 0.0, 0.0, -1.0}}};
+  WalkRobustness w;
+  const auto note = [&](const WalkRunResult& r, const std::string& what, int i) {
+    ++w.runs;
+    w.self_collisions += r.self_collisions;
+    if (!r.fell) return;
+    ++w.falls;
+    w.fell.push_back(what + " seed " + std::to_string(c.seed + static_cast<std::uint64_t>(i)));
+  };
+  for (int i = 0; i < c.runs; ++i) {
+    for (const Way& way : kWays) {
+      note(seeded_run(c, i, {{c.window_s, command(way.forward, way.side, way.turn, c.set)}}), way.name, i);
+    }
+    note(seeded_run(c, i, random_walk_segments(c.seed + static_cast<std::uint64_t>(i), c.window_s, c.set)),
+         "random commands", i);
+  }
+  return w;
 }
 
 }  // namespace kicklab::tasks

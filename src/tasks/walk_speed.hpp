@@ -37,4 +37,17 @@ struct ForwardSpeed {
 // Throws what run_walk throws for bad walk layers (agent::walk::WalkParamsError naming the layer).
 ForwardSpeed forward_from_standstill(const ForwardSpeedConfig& config);
 
+// The other ways the agent walks with a set, beside its forward speed: backward, sideways both ways and
+// turning in place both ways at the full command for window_s, and a course of seeded random commands
+// (tasks/walk_trials.hpp, stops included), `runs` seeded runs of each with the same start variations;
+// what tests/agent_walk_sim asks of every shipped set. A set that falls here is not fit to be the agent's
+// walk, however fast it goes forward.
+struct WalkRobustness {
+  int runs = 0;
+  int falls = 0;
+  std::vector<std::string> fell;  // "backward seed 3", ... one per fall
+  int self_collisions = 0;        // the referee's self-collision fouls over every run
+};
+WalkRobustness walk_robustness(const ForwardSpeedConfig& config);
+
 }  // namespace kicklab::tasks

@@ -42,7 +42,7 @@ TEST(WalkProgressionCli, QuickRunsEndToEnd) {
   std::ofstream(install / "type0" / "initial.toml") << "max_step_size_x = 50.0\nfoot_separation = 101.5\n";
   const auto r = kicklab::testing::run_command(kicklab_binary() + " experiment walk-progression --quick --jobs 2 --json --out " +
                                                quoted(out.string()) + " --install-dir " + quoted(install.string()) +
-                                               " --games 1 --half-time 2 --game-jobs 2");
+                                               " --force-install --games 1 --half-time 2 --game-jobs 2");
   ASSERT_EQ(r.status, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.size(), 3u) << "exactly sets, wall_s and games: " << r.out;
@@ -153,6 +153,32 @@ TEST(WalkProgressionCli, QuickRunsEndToEnd) {
   EXPECT_EQ(header.rfind("type,set,forward_10s_mps", 0), 0u) << header;
   const nlohmann::json results = read_json(out / "results.json");
   EXPECT_EQ(results["stages"].size(), 3u);
+  // Every set's other walks were run (backward, left, right, two turns, random commands: 6 kinds x 2 runs).
+  for (const nlohmann::json& set : j["sets"]) {
+    EXPECT_EQ(set["other_runs"], 12) << set.dump();
+    EXPECT_EQ(set["other_fell"].size(), set["other_falls"].get<std::size_t>()) << set.dump();
+    if (set["set"] != "initial") {
+      EXPECT_TRUE(set["installed"].get<bool>()) << "--force-install: " << set.dump();
+    }
+  }
+
+  // Without --force-install a set is installed only when it fell nowhere (the folder is read back, timed
+  // again with the same seeds).
+  const fs::path strict = kicklab::testing::unique_temp_path("walk-install-strict");
+  fs::remove_all(strict);
+  const auto again = kicklab::testing::run_command(kicklab_binary() + " experiment walk-progression --quick --jobs 2 --json --out " +
+                                                   quoted(out.string()) + " --install-dir " + quoted(strict.string()));
+  ASSERT_EQ(again.status, 0) << again.out;
+  const nlohmann::json k = nlohmann::json::parse(again.out);
+  ASSERT_EQ(k["sets"].size(), 4u) << again.out;
+  for (const nlohmann::json& set : k["sets"]) {
+    if (set["set"] == "initial") continue;
+    const bool clean = set["falls"].get<int>() + set["other_falls"].get<int>() == 0;
+    const std::string file = set["set"] == "goToTarget" ? "initial" : set["set"].get<std::string>();
+    EXPECT_EQ(set["installed"].get<bool>(), clean) << set.dump();
+    EXPECT_EQ(fs::exists(strict / "type0" / (file + ".toml")), clean) << set.dump();
+  }
+  fs::remove_all(strict);
   fs::remove_all(out);
   fs::remove_all(install);
 }
