@@ -22,7 +22,7 @@ constexpr int kMaxDraws = 50;  // attempts at a target inside the field region b
 class TargetCourse : public agent::Behavior {
  public:
   TargetCourse(const agent::Parameters& params, std::vector<std::string> sets, std::vector<CourseLeg> legs)
-      : go_(params, std::move(sets)), legs_(std::move(legs)) {}
+      : base_set_(sets.front()), go_(params, std::move(sets)), legs_(std::move(legs)) {}
   std::string_view name() const override { return "TargetCourse"; }
   bool is_ready(const agent::BehaviorInput&) const override { return true; }
   bool execute(const agent::BehaviorInput& in, agent::BehaviorOutput& out) override {
@@ -30,6 +30,9 @@ class TargetCourse : public agent::Behavior {
     const CourseLeg& leg = legs_[leg_];
     if (leg.kind == CourseLeg::Kind::Stop) {
       out.motion = agent::stop_request();
+    } else if (leg.kind == CourseLeg::Kind::Spin) {
+      out.motion.kind = agent::MotionRequest::Kind::Walk;
+      out.motion.walk = agent::WalkCommand{0.0, 0.0, leg.turn, base_set_};
     } else {
       if (aimed_ != leg_) {
         go_.set_target(leg.target);  // no final heading: walk and turn toward it at once
@@ -42,6 +45,7 @@ class TargetCourse : public agent::Behavior {
   }
 
  private:
+  std::string base_set_;  // what a spin turns with
   agent::GoToTarget go_;
   std::vector<CourseLeg> legs_;
   std::size_t leg_ = 0;
@@ -64,7 +68,7 @@ GoToTargetSettings GoToTargetSettings::from_toml(const toml::table& t, const std
              {"robot_type", "learned_set", "walk_sets", "duration_s", "start_x", "start_y", "start_spread_m",
               "heading_spread_deg", "settle_time_s", "half_length", "half_width", "quick_probability",
               "long_probability", "quick_leg_s", "long_leg_s", "stop_s", "quick_distance_m", "long_distance_m",
-              "stop_grace_s", "stop_weight", "fall_penalty_m", "noise", "held_layers"},
+              "stop_grace_s", "stop_weight", "fall_penalty_m", "noise", "held_layers", "spin_probability", "spin_s"},
              "go-to-target", origin);
   GoToTargetSettings s;
   s.robot_type = settings::robot_type(t, origin);
@@ -85,8 +89,12 @@ GoToTargetSettings GoToTargetSettings::from_toml(const toml::table& t, const std
   s.half_width = at_least(t, "half_width", 0.5, origin);
   s.quick_probability = at_least(t, "quick_probability", 0.0, origin);
   s.long_probability = at_least(t, "long_probability", 0.0, origin);
-  if (s.quick_probability + s.long_probability > 1.0) {
-    throw opt::OptError(origin + ": settings.quick_probability + long_probability must be <= 1 (the rest: stops)");
+  if (t.contains("spin_probability")) s.spin_probability = at_least(t, "spin_probability", 0.0, origin);
+  if (t.contains("spin_s")) s.spin_s = range(t, "spin_s", origin);
+  if (s.quick_probability + s.long_probability + s.spin_probability > 1.0) {
+    throw opt::OptError(origin +
+                        ": settings.quick_probability + long_probability + spin_probability must be <= 1 (the rest: "
+                        "stops)");
   }
   s.quick_leg_s = range(t, "quick_leg_s", origin);
   s.long_leg_s = range(t, "long_leg_s", origin);
@@ -110,13 +118,20 @@ std::vector<CourseLeg> make_target_course(const GoToTargetSettings& s, std::uint
   while (t < s.duration_s) {
     CourseLeg leg;
     const double pick = unit(rng);
-    leg.kind = pick < s.quick_probability                        ? CourseLeg::Kind::Quick
-               : pick < s.quick_probability + s.long_probability ? CourseLeg::Kind::Long
-                                                                 : CourseLeg::Kind::Stop;
+    const double to_long = s.quick_probability + s.long_probability;
+    leg.kind = pick < s.quick_probability             ? CourseLeg::Kind::Quick
+               : pick < to_long                       ? CourseLeg::Kind::Long
+               : pick < to_long + s.spin_probability  ? CourseLeg::Kind::Spin
+                                                      : CourseLeg::Kind::Stop;
     leg.start = t;
     const bool quick = leg.kind == CourseLeg::Kind::Quick;
-    leg.end = t + uniform(leg.kind == CourseLeg::Kind::Stop ? s.stop_s : quick ? s.quick_leg_s : s.long_leg_s);
-    if (leg.kind != CourseLeg::Kind::Stop) {
+    const bool spin = leg.kind == CourseLeg::Kind::Spin;
+    leg.end = t + uniform(leg.kind == CourseLeg::Kind::Stop ? s.stop_s
+                          : spin                            ? s.spin_s
+                          : quick                           ? s.quick_leg_s
+                                                            : s.long_leg_s);
+    if (spin) leg.turn = unit(rng) < 0.5 ? 1.0 : -1.0;
+    if (leg.kind == CourseLeg::Kind::Quick || leg.kind == CourseLeg::Kind::Long) {
       const std::array<double, 2>& distance = quick ? s.quick_distance_m : s.long_distance_m;
       Eigen::Vector2d target = from;
       for (int i = 0; i < kMaxDraws; ++i) {
@@ -149,6 +164,8 @@ GoToTargetResult score_target_course(const GoToTargetSettings& s, std::vector<Co
       if (leg.kind == CourseLeg::Kind::Stop) {
         const std::size_t from = sample_at(track, std::min(leg.start + s.stop_grace_s, leg.end));
         for (std::size_t i = from + 1; i <= b; ++i) r.stop_moved_m += (track[i].position - track[i - 1].position).norm();
+      } else if (leg.kind == CourseLeg::Kind::Spin) {
+        // scores nothing: only its fall counts
       } else {
         r.progress_m += (track[a].position - leg.target).norm() - (track[b].position - leg.target).norm();
       }

@@ -10,7 +10,10 @@
 //   quick  a target quick_distance_m away (uniform in the range) in a random direction from the previous
 //          target, held only quick_leg_s (uniform): the target changes before it is reached (reaction);
 //   long   a target long_distance_m away, held long_leg_s: the straight-line speed;
-//   stop   no target for stop_s: the robot is asked to stand where it is (stops at different times).
+//   stop   no target for stop_s: the robot is asked to stand where it is (stops at different times);
+//   spin   (optional, spin_probability) turning in place at the full command, left or right, for spin_s with
+//          the base set (walk_sets' first): scores nothing, but a fall costs fall_penalty_m, so a set that
+//          cannot turn on the spot (what the agent does facing the ball) does not win on speed alone.
 // Targets lie within +-half_length, +-half_width of the field's centre (drawn again when not). The agent
 // always walks and turns toward its current target at the same time (GoToTarget with no final heading).
 //
@@ -27,7 +30,8 @@
 //   heading_spread_deg, settle_time_s, half_length, half_width, quick_probability, long_probability (the
 //   rest: stops), quick_leg_s, long_leg_s, stop_s, quick_distance_m, long_distance_m (each [min, max]),
 //   stop_grace_s, stop_weight, fall_penalty_m, noise (bool); optional: held_layers (set name -> TOML text
-//   layered last on that held set, task_settings.hpp: what `experiment walk-progression` holds fixed).
+//   layered last on that held set, task_settings.hpp: what `experiment walk-progression` holds fixed),
+//   spin_probability (default 0: quick + long + spin <= 1, the rest stops) and spin_s (default [1.5, 3.0]).
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -53,8 +57,8 @@ struct GoToTargetSettings {
   double start_x = 0.0, start_y = 0.0, start_spread_m = 0.0, heading_spread_deg = 0.0;
   double settle_time_s = 0.0;
   double half_length = 0.0, half_width = 0.0;
-  double quick_probability = 0.0, long_probability = 0.0;
-  std::array<double, 2> quick_leg_s{}, long_leg_s{}, stop_s{};
+  double quick_probability = 0.0, long_probability = 0.0, spin_probability = 0.0;
+  std::array<double, 2> quick_leg_s{}, long_leg_s{}, stop_s{}, spin_s{1.5, 3.0};
   std::array<double, 2> quick_distance_m{}, long_distance_m{};
   double stop_grace_s = 0.0, stop_weight = 0.0, fall_penalty_m = 0.0;
   bool noise = true;
@@ -64,10 +68,11 @@ struct GoToTargetSettings {
 
 // One leg of the course: a target held until `end` (s since the task began), or a stop.
 struct CourseLeg {
-  enum class Kind { Quick, Long, Stop };
+  enum class Kind { Quick, Long, Stop, Spin };
   Kind kind = Kind::Quick;
   double start = 0.0, end = 0.0;                     // s since the task began
-  Eigen::Vector2d target = Eigen::Vector2d::Zero();  // field frame (unused for a stop)
+  Eigen::Vector2d target = Eigen::Vector2d::Zero();  // field frame (unused for a stop or a spin)
+  double turn = 0.0;                                 // a spin's command: +1 counter-clockwise, -1 clockwise
 };
 
 // The seeded course: legs covering [0, duration_s).

@@ -56,13 +56,14 @@ TEST(WalkProgressionCli, QuickRunsEndToEnd) {
     EXPECT_EQ(g["games"], 1) << g.dump();
     EXPECT_EQ(g["failed"], 0) << g.dump();
   }
-  // The agents differ only in their walk: Initial has the values before the progression, GoToTarget its set.
+  // The agents differ only in their walk: Initial has the values before the progression, GoToTarget its set
+  // (the stage's confirmed result).
   const toml::table before = toml::parse_file((out / "agents" / "initial" / "type0" / "initial.toml").string());
   const toml::table go = toml::parse_file((out / "agents" / "goToTarget" / "type0" / "initial.toml").string());
   const nlohmann::json go_search = read_json(out / "type0" / "goToTarget" / "search.json");
   EXPECT_DOUBLE_EQ(before["max_step_size_x"].value_or(0.0), go_search["initial"]["max_step_size_x"].get<double>());
   EXPECT_DOUBLE_EQ(go["max_step_size_x"].value_or(0.0),
-                   read_json(out / "type0" / "goToTarget" / "summary.json")["params"]["max_step_size_x"].get<double>());
+                   read_json(out / "type0" / "goToTarget" / "confirmed.json")["params"]["max_step_size_x"].get<double>());
   EXPECT_TRUE(fs::exists(out / "agents" / "final" / "type0" / "positioning.toml"));
   EXPECT_FALSE(fs::exists(out / "agents" / "goToTarget" / "type0" / "sprint.toml"));
   const toml::table final_team = toml::parse_file((out / "teams" / "final.toml").string());

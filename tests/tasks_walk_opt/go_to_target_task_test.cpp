@@ -58,11 +58,12 @@ TEST(GoToTargetCourse, LegsCoverTheRunWithTargetsInTheRegionAtTheirDistances) {
       if (i + 1 < legs.size()) {
         const auto& r = leg.kind == CourseLeg::Kind::Quick ? s.quick_leg_s
                         : leg.kind == CourseLeg::Kind::Long ? s.long_leg_s
+                        : leg.kind == CourseLeg::Kind::Spin ? s.spin_s
                                                             : s.stop_s;
         EXPECT_GE(length, r[0] - 1e-9);
         EXPECT_LE(length, r[1] + 1e-9);
       }
-      if (leg.kind == CourseLeg::Kind::Stop) continue;
+      if (leg.kind == CourseLeg::Kind::Stop || leg.kind == CourseLeg::Kind::Spin) continue;
       EXPECT_LE(std::abs(leg.target.x()), s.half_length + 1e-9);
       EXPECT_LE(std::abs(leg.target.y()), s.half_width + 1e-9);
       const auto& d = leg.kind == CourseLeg::Kind::Quick ? s.quick_distance_m : s.long_distance_m;
@@ -70,11 +71,13 @@ TEST(GoToTargetCourse, LegsCoverTheRunWithTargetsInTheRegionAtTheirDistances) {
       from = leg.target;
     }
   }
-  // 20 courses of 30 s: every kind, in roughly the shipped proportions (0.45 / 0.35 / 0.2 of the legs).
-  const double total = kinds[CourseLeg::Kind::Quick] + kinds[CourseLeg::Kind::Long] + kinds[CourseLeg::Kind::Stop];
+  // 20 courses of 30 s: every kind, in roughly the shipped proportions (0.45 / 0.35 / 0.1 / 0.1 of the legs).
+  const double total = kinds[CourseLeg::Kind::Quick] + kinds[CourseLeg::Kind::Long] + kinds[CourseLeg::Kind::Stop] +
+                       kinds[CourseLeg::Kind::Spin];
   EXPECT_NEAR(kinds[CourseLeg::Kind::Quick] / total, 0.45, 0.12);
   EXPECT_NEAR(kinds[CourseLeg::Kind::Long] / total, 0.35, 0.12);
-  EXPECT_NEAR(kinds[CourseLeg::Kind::Stop] / total, 0.20, 0.10);
+  EXPECT_NEAR(kinds[CourseLeg::Kind::Stop] / total, 0.10, 0.07);
+  EXPECT_NEAR(kinds[CourseLeg::Kind::Spin] / total, 0.10, 0.07);
   // Seeded: the same seed the same course, another seed another.
   const auto a = make_target_course(s, 4), b = make_target_course(s, 4), c = make_target_course(s, 5);
   ASSERT_EQ(a.size(), b.size());
@@ -179,6 +182,46 @@ TEST(GoToTargetTask, ShortCourseOnTheSimulator) {
 // sprint.toml: the same course learning the sprint set, the goToTarget set ("initial") held: its initial
 // values are the sprint set's, and the layer reaches the sprint set only (GoToTarget sprints on the long
 // legs, so shorter sprint steps progress less).
+// Spin legs (spin_probability): the robot turns in place at the full command, one way or the other, for
+// spin_s; they score nothing, so a course of spins only is worth 0 unless the robot falls.
+TEST(GoToTargetCourse, SpinLegsTurnInPlaceAndScoreNothing) {
+  std::string text = read_text(task_path());
+  text = replaced(text, "quick_probability = 0.45", "quick_probability = 0.0");
+  text = replaced(text, "long_probability = 0.35", "long_probability = 0.0");
+  text = replaced(text, "spin_probability = 0.1", "spin_probability = 1.0");
+  text = replaced(text, "spin_s = [1.5, 3.0]", "spin_s = [2.0, 3.0]");
+  text = replaced(text, "duration_s = 30.0", "duration_s = 8.0");
+  const opt::TaskFile file = opt::parse_task_file(text, task_path().string());
+  auto task = make_go_to_target_task(file);
+  EXPECT_DOUBLE_EQ(task->settings().spin_probability, 1.0);
+  int left = 0, right = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    for (const CourseLeg& leg : make_target_course(task->settings(), seed)) {
+      ASSERT_EQ(leg.kind, CourseLeg::Kind::Spin);
+      EXPECT_TRUE(leg.turn == 1.0 || leg.turn == -1.0) << leg.turn;
+      (leg.turn > 0.0 ? left : right) += 1;
+    }
+  }
+  EXPECT_GT(left, 5);
+  EXPECT_GT(right, 5);
+  const GoToTargetResult r = task->run(file.space.initial(), 2);
+  ASSERT_FALSE(r.fell);
+  EXPECT_DOUBLE_EQ(r.fitness, 0.0);
+  const CourseLeg& first = r.legs.front();
+  const double turned_rad = tasks::turned(r.walk, first.start, first.end - 0.5);
+  std::printf("first spin (%+.0f) over %.1f s: turned %.2f rad\n", first.turn, first.end - first.start, turned_rad);
+  EXPECT_GT(turned_rad * first.turn, 0.5);  // the way it was asked, by a good part of a turn
+  EXPECT_LT(tasks::forward_distance(r.walk, first.start, first.end), 0.5);
+  // Too much probability in all is an error naming the keys.
+  try {
+    make_go_to_target_task(opt::parse_task_file(replaced(text, "quick_probability = 0.0", "quick_probability = 0.6"),
+                                                task_path().string()));
+    ADD_FAILURE() << "no error for probabilities over 1";
+  } catch (const opt::OptError& e) {
+    EXPECT_NE(std::string(e.what()).find("spin_probability"), std::string::npos) << e.what();
+  }
+}
+
 TEST(GoToTargetTask, SprintFileLearnsTheSprintSetWithTheOtherHeld) {
   const std::filesystem::path path = std::filesystem::path(KICKLAB_DATA_DIR) / "opt/tasks/sprint.toml";
   const std::string text = replaced(read_text(path), "duration_s = 24.0", "duration_s = 12.0");
