@@ -74,13 +74,8 @@ int run_bench_sim(const BenchSimArgs& a) {
   return 0;  // a benchmark reports; missing a target is not a failure of the command
 }
 
-// The build type is a compile definition of the bench library only; NDEBUG tells what matters here: a
-// build with assertions on is no measurement.
-#ifdef NDEBUG
-constexpr const char* kKicklabBuild = "optimized (NDEBUG)";
-#else
-constexpr const char* kKicklabBuild = "debug (assertions on: no measurement)";
-#endif
+// The build type is a compile definition of the bench library only: kBuildKind (commands.hpp) says NDEBUG.
+constexpr const char* kKicklabBuild = kBuildKind;
 
 struct BenchMatchArgs {
   bool json = false;

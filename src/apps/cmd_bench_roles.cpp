@@ -29,11 +29,7 @@ using Clock = std::chrono::steady_clock;
 using Points = std::vector<Eigen::Vector2d>;
 using Assign = std::vector<int> (*)(std::span<const Eigen::Vector2d>, std::span<const Eigen::Vector2d>);
 
-#ifdef NDEBUG
-constexpr const char* kBuild = "optimized (NDEBUG)";
-#else
-constexpr const char* kBuild = "debug (assertions on: no measurement)";
-#endif
+constexpr const char* kBuild = kBuildKind;  // commands.hpp
 
 struct BenchRolesArgs {
   bool json = false;

@@ -27,4 +27,12 @@ inline void finish(int code) {
 std::optional<double> duration_seconds(const std::string& text);
 inline constexpr const char* kDurationExamples = "12h, 90m, 600s or 600";
 
+// What a benchmark says of the build it measures: NDEBUG is what matters (a build with assertions on is no
+// measurement).
+#ifdef NDEBUG
+inline constexpr const char* kBuildKind = "optimized (NDEBUG)";
+#else
+inline constexpr const char* kBuildKind = "debug (assertions on: no measurement)";
+#endif
+
 }  // namespace kicklab::apps
