@@ -218,7 +218,9 @@ bool confirm_stage(const StageRequest& stage, const std::atomic<bool>& stop, Sta
   const fs::path file = confirmed_file(stage.folder);
   if (fs::exists(file)) {
     const nlohmann::json j = opt::run_folder::read_json(file);
-    if (j.value("candidates_asked", 0) == stage.confirm_candidates && j.value("trials", 0) == stage.confirm_trials) {
+    // The same confirmation of the same run (a run continued since has new candidates to confirm).
+    if (j.value("candidates_asked", 0) == stage.confirm_candidates && j.value("trials", 0) == stage.confirm_trials &&
+        j.value("evaluations", -1L) == out.evaluations) {
       out.params = opt::read_run_params(file);
       out.confirmed = true;
       out.confirmed_id = j.at("chosen").get<std::uint64_t>();
@@ -233,10 +235,18 @@ bool confirm_stage(const StageRequest& stage, const std::atomic<bool>& stop, Sta
   // The run's best few, by their fitness in the run.
   std::vector<nlohmann::json> lines;
   {
-    std::ifstream in(stage.folder / "history.jsonl");
+    const fs::path history = stage.folder / "history.jsonl";
+    std::ifstream in(history);
     std::string line;
-    while (std::getline(in, line)) {
-      if (!line.empty()) lines.push_back(nlohmann::json::parse(line));
+    for (int number = 1; std::getline(in, line); ++number) {
+      if (line.empty()) continue;
+      try {
+        lines.push_back(nlohmann::json::parse(line));
+        (void)lines.back().at("fitness").get<double>();
+        (void)lines.back().at("id").get<std::uint64_t>();
+      } catch (const nlohmann::json::exception& e) {
+        throw opt::OptError(fmt::format("{}:{}: not a history line ({})", history.string(), number, e.what()));
+      }
     }
   }
   if (lines.empty()) throw opt::OptError((stage.folder / "history.jsonl").string() + ": no candidate to confirm");
@@ -250,7 +260,13 @@ bool confirm_stage(const StageRequest& stage, const std::atomic<bool>& stop, Sta
     opt::Candidate c;
     c.id = l.at("id").get<std::uint64_t>();
     c.trials = stage.confirm_trials;
-    for (const std::string& n : names) c.x.push_back(l.at("x").at(n).get<double>());
+    for (const std::string& n : names) {
+      if (!l.contains("x") || !l["x"].contains(n) || !l["x"][n].is_number()) {
+        throw opt::OptError(fmt::format("{}: candidate {} has no value of '{}' (a history of another search?)",
+                                        (stage.folder / "history.jsonl").string(), c.id, n));
+      }
+      c.x.push_back(l["x"][n].get<double>());
+    }
     candidates.push_back(std::move(c));
   }
   if (stage.progress) {
@@ -286,7 +302,8 @@ bool confirm_stage(const StageRequest& stage, const std::atomic<bool>& stop, Sta
   nlohmann::json params = nlohmann::json::object();
   const std::vector<std::string> full_names = run.search.full.names();
   for (std::size_t i = 0; i < full.size(); ++i) params[full_names[i]] = full[i];
-  const nlohmann::json record{{"candidates_asked", stage.confirm_candidates},
+  const nlohmann::json record{{"evaluations", out.evaluations},
+                              {"candidates_asked", stage.confirm_candidates},
                               {"trials", stage.confirm_trials},
                               {"seed", run.seed ^ kConfirmSeedSalt},
                               {"candidates", rows},

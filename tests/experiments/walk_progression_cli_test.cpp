@@ -180,6 +180,19 @@ TEST(WalkProgressionCli, QuickRunsEndToEnd) {
     EXPECT_EQ(fs::exists(strict / "type0" / (file + ".toml")), clean) << set.dump();
   }
   fs::remove_all(strict);
+
+  // A damaged history is named, with the line, when a new confirmation reads it.
+  const fs::path history = out / "type0" / "goToTarget" / "history.jsonl";
+  std::string text;
+  {
+    std::ifstream in(history);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  std::ofstream(history) << "{\"id\": 0, \"fitness\": \n" << text.substr(text.find('\n') + 1);
+  const auto damaged = kicklab::testing::run_command(kicklab_binary() + " experiment walk-progression --quick --confirm 3 --out " +
+                                                     quoted(out.string()) + " 2>&1");
+  EXPECT_NE(damaged.status, 0) << damaged.out;
+  EXPECT_NE(damaged.out.find("history.jsonl"), std::string::npos) << damaged.out;
   fs::remove_all(out);
   fs::remove_all(install);
 }
