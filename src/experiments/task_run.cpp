@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <memory>
@@ -13,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "opt/eval/local_pool.hpp"
+#include "opt/plot/history.hpp"
 #include "opt/plot/plot.hpp"
 #include "opt/run/factory.hpp"
 #include "opt/run/run_folder.hpp"
@@ -232,41 +232,24 @@ bool confirm_stage(const StageRequest& stage, const std::atomic<bool>& stop, Sta
   TaskRunRequest request = stage.request;
   request.resume = stage.folder;
   PreparedRun run = prepare_task_run(request);
-  // The run's best few, by their fitness in the run.
-  std::vector<nlohmann::json> lines;
-  {
-    const fs::path history = stage.folder / "history.jsonl";
-    std::ifstream in(history);
-    std::string line;
-    for (int number = 1; std::getline(in, line); ++number) {
-      if (line.empty()) continue;
-      try {
-        lines.push_back(nlohmann::json::parse(line));
-        (void)lines.back().at("fitness").get<double>();
-        (void)lines.back().at("id").get<std::uint64_t>();
-      } catch (const nlohmann::json::exception& e) {
-        throw opt::OptError(fmt::format("{}:{}: not a history line ({})", history.string(), number, e.what()));
-      }
-    }
+  // The run's best few, by their fitness in the run (opt::read_history names a malformed line).
+  const opt::History history = opt::read_history(stage.folder / "history.jsonl");
+  std::vector<const opt::HistoryRow*> lines;
+  for (const opt::HistoryRow& row : history.rows) {
+    if (std::isfinite(row.fitness)) lines.push_back(&row);
   }
-  if (lines.empty()) throw opt::OptError((stage.folder / "history.jsonl").string() + ": no candidate to confirm");
-  std::stable_sort(lines.begin(), lines.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
-    return a.at("fitness").get<double>() > b.at("fitness").get<double>();
-  });
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const opt::HistoryRow* a, const opt::HistoryRow* b) { return a->fitness > b->fitness; });
   lines.resize(std::min(lines.size(), static_cast<std::size_t>(stage.confirm_candidates)));
+  if (lines.empty()) throw opt::OptError((stage.folder / "history.jsonl").string() + ": no candidate to confirm");
+  std::vector<std::size_t> columns;  // the searched parameters' places in the history's x
+  for (const std::string& n : run.search.searched.names()) columns.push_back(history.index_of(n));
   std::vector<opt::Candidate> candidates;
-  const std::vector<std::string> names = run.search.searched.names();
-  for (const nlohmann::json& l : lines) {
+  for (const opt::HistoryRow* l : lines) {
     opt::Candidate c;
-    c.id = l.at("id").get<std::uint64_t>();
+    c.id = l->id;
     c.trials = stage.confirm_trials;
-    for (const std::string& n : names) {
-      if (!l.contains("x") || !l["x"].contains(n) || !l["x"][n].is_number()) {
-        throw opt::OptError(fmt::format("{}: candidate {} has no value of '{}' (a history of another search?)",
-                                        (stage.folder / "history.jsonl").string(), c.id, n));
-      }
-      c.x.push_back(l["x"][n].get<double>());
-    }
+    for (const std::size_t i : columns) c.x.push_back(l->x[i]);
     candidates.push_back(std::move(c));
   }
   if (stage.progress) {
@@ -290,7 +273,7 @@ bool confirm_stage(const StageRequest& stage, const std::atomic<bool>& stop, Sta
       successes += t.success ? 1 : 0;
     }
     const double mean = sum / static_cast<double>(e.outcomes.size());
-    rows.push_back({{"id", e.candidate.id}, {"run_fitness", lines[i].at("fitness")}, {"mean", mean},
+    rows.push_back({{"id", e.candidate.id}, {"run_fitness", lines[i]->fitness}, {"mean", mean},
                     {"successes", successes}});
     if (mean > chosen_mean) {
       chosen = i;

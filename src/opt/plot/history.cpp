@@ -106,6 +106,9 @@ History read_history(const std::filesystem::path& file) {
     const auto eval = j.find("eval");
     if (eval != j.end() && !eval->is_number_integer()) throw OptError(where + ": 'eval' must be an integer");
     row.eval = eval != j.end() ? eval->get<long>() : static_cast<long>(h.rows.size());
+    const auto id = j.find("id");
+    if (id != j.end() && !id->is_number_unsigned()) throw OptError(where + ": 'id' must be an unsigned integer");
+    row.id = id != j.end() ? id->get<std::uint64_t>() : static_cast<std::uint64_t>(row.eval);
     const auto info = j.find("info");
     if (info != j.end() && info->is_object()) {
       const auto label = info->find("label");

@@ -1,8 +1,10 @@
 #pragma once
 // A run folder's history.jsonl read back for plots (format: src/opt/run/run.hpp). Only what plots need is
 // required of a line: "x" (an object of numbers, the same names on every line) and "fitness" (a number,
-// or null for a NaN). "eval" defaults to the line's index, "best_fitness" to the running maximum, and
+// or null for a NaN). "eval" defaults to the line's index, "id" to "eval", "best_fitness" to the running
+// maximum, and
 // "info"."label" (BEST, EQUAL, WORST from the evolution) to none.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -13,6 +15,7 @@ enum class Label { None, Best, Equal, Worst, Other };
 
 struct HistoryRow {
   long eval = 0;
+  std::uint64_t id = 0;   // the candidate's id ("id"; defaults to eval)
   std::vector<double> x;  // in History::names order
   double fitness = 0.0;   // NaN when the line has null
   double best_fitness = 0.0;
