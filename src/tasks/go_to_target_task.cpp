@@ -68,7 +68,8 @@ GoToTargetSettings GoToTargetSettings::from_toml(const toml::table& t, const std
              {"robot_type", "learned_set", "walk_sets", "duration_s", "start_x", "start_y", "start_spread_m",
               "heading_spread_deg", "settle_time_s", "half_length", "half_width", "quick_probability",
               "long_probability", "quick_leg_s", "long_leg_s", "stop_s", "quick_distance_m", "long_distance_m",
-              "stop_grace_s", "stop_weight", "fall_penalty_m", "noise", "held_layers", "spin_probability", "spin_s"},
+              "stop_grace_s", "stop_weight", "fall_penalty_m", "noise", "held_layers", "spin_probability", "spin_s",
+              "check_walks", "check_s"},
              "go-to-target", origin);
   GoToTargetSettings s;
   s.robot_type = settings::robot_type(t, origin);
@@ -105,6 +106,14 @@ GoToTargetSettings GoToTargetSettings::from_toml(const toml::table& t, const std
   s.stop_weight = at_least(t, "stop_weight", 0.0, origin);
   s.fall_penalty_m = at_least(t, "fall_penalty_m", 0.0, origin);
   s.noise = boolean(t, "noise", origin);
+  if (t.contains("check_walks")) {
+    const double n = at_least(t, "check_walks", 0.0, origin);
+    if (n != std::floor(n) || n > static_cast<double>(kOtherWalks.size())) {
+      throw opt::OptError(origin + ": settings.check_walks must be a whole number 0..6 (the install rule's walks)");
+    }
+    s.check_walks = static_cast<int>(n);
+  }
+  if (t.contains("check_s")) s.check_s = at_least(t, "check_s", 0.5, origin);
   return s;
 }
 
@@ -177,6 +186,14 @@ GoToTargetResult score_target_course(const GoToTargetSettings& s, std::vector<Co
   return r;
 }
 
+std::vector<OtherWalk> draw_check_walks(const GoToTargetSettings& s, std::uint64_t seed) {
+  std::vector<OtherWalk> ways(kOtherWalks.begin(), kOtherWalks.end());
+  std::mt19937_64 rng(seed ^ 0x636865636b57616cULL);  // "checkWal": apart from the course's draws
+  std::shuffle(ways.begin(), ways.end(), rng);
+  ways.resize(static_cast<std::size_t>(std::clamp(s.check_walks, 0, static_cast<int>(ways.size()))));
+  return ways;
+}
+
 GoToTargetTask::GoToTargetTask(GoToTargetSettings settings, std::vector<std::string> parameters,
                                const std::vector<double>& initial, std::filesystem::path data_dir)
     : settings_(std::move(settings)), parameters_(std::move(parameters)), data_dir_(std::move(data_dir)) {
@@ -245,12 +262,28 @@ GoToTargetResult GoToTargetTask::run(const std::vector<double>& x, std::uint64_t
   run.task = [&params, sets, legs]() -> std::unique_ptr<agent::Behavior> {
     return std::make_unique<TargetCourse>(params, sets, legs);
   };
-  return score_target_course(s, std::move(legs), run_walk(run));
+  GoToTargetResult r = score_target_course(s, std::move(legs), run_walk(run));
+
+  ForwardSpeedConfig check;
+  check.robot_type = s.robot_type;
+  check.set = s.learned_set;
+  check.walk_set_layers = run.walk_set_layers;
+  check.window_s = s.check_s;
+  check.seed = seed;
+  check.data_dir = data_dir_;
+  for (const OtherWalk walk : draw_check_walks(s, seed)) {
+    ++r.check_runs;
+    if (!other_walk_run(check, walk, 0).fell) continue;
+    ++r.check_falls;
+    r.check_fell.push_back(fmt::format("{} seed {}", other_walk_name(walk), seed));
+    r.fitness -= s.fall_penalty_m;
+  }
+  return r;
 }
 
 opt::TrialOutcome GoToTargetTask::trial(const std::vector<double>& x, std::uint64_t seed) {
   const GoToTargetResult r = run(x, seed);
-  return {r.fitness, !r.fell};
+  return {r.fitness, !r.fell && r.check_falls == 0};
 }
 
 std::string GoToTargetTask::format_params(const opt::SearchSpace& space, const std::vector<double>& x) const {

@@ -31,7 +31,14 @@
 //   rest: stops), quick_leg_s, long_leg_s, stop_s, quick_distance_m, long_distance_m (each [min, max]),
 //   stop_grace_s, stop_weight, fall_penalty_m, noise (bool); optional: held_layers (set name -> TOML text
 //   layered last on that held set, task_settings.hpp: what `experiment walk-progression` holds fixed),
-//   spin_probability (default 0: quick + long + spin <= 1, the rest stops) and spin_s (default [1.5, 3.0]).
+//   spin_probability (default 0: quick + long + spin <= 1, the rest stops) and spin_s (default [1.5, 3.0]),
+//   check_walks (default 0, at most 6) and check_s (default 10).
+//
+// Check walks (optional, check_walks > 0): after the course, that many of the install rule's other walks
+// (tasks/walk_speed.hpp: backward, sideways, turning in place, random commands), drawn without repeats from
+// the trial's seed, each from standstill for check_s with the learned set; each fall costs fall_penalty_m
+// and fails the trial. The course alone let sets win that fell in a third of those walks (issue 9); with
+// the check the search pays for what `walk-progression --install` refuses.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -44,6 +51,7 @@
 
 #include "opt/task_file.hpp"
 #include "tasks/opt_task.hpp"
+#include "tasks/walk_speed.hpp"
 #include "tasks/walk_trials.hpp"
 
 namespace kicklab::tasks {
@@ -62,6 +70,8 @@ struct GoToTargetSettings {
   std::array<double, 2> quick_distance_m{}, long_distance_m{};
   double stop_grace_s = 0.0, stop_weight = 0.0, fall_penalty_m = 0.0;
   bool noise = true;
+  int check_walks = 0;
+  double check_s = 10.0;
 
   static GoToTargetSettings from_toml(const toml::table& settings, const std::string& origin);
 };
@@ -82,7 +92,9 @@ struct GoToTargetResult {
   double fitness = 0.0;
   double progress_m = 0.0;    // summed over the target legs
   double stop_moved_m = 0.0;  // summed over the stop legs, after their grace time
-  bool fell = false;
+  bool fell = false;                // on the course
+  int check_runs = 0, check_falls = 0;
+  std::vector<std::string> check_fell;  // "turn left seed 7", ... one per check walk that fell
   std::vector<CourseLeg> legs;
   WalkRunResult walk;
 };
@@ -90,6 +102,8 @@ struct GoToTargetResult {
 // The fitness of a walk run over a course (the rules above).
 GoToTargetResult score_target_course(const GoToTargetSettings& settings, std::vector<CourseLeg> legs,
                                      WalkRunResult walk);
+// The check walks of a trial's seed (check_walks of them, distinct, in order).
+std::vector<OtherWalk> draw_check_walks(const GoToTargetSettings& settings, std::uint64_t seed);
 
 class GoToTargetTask : public OptimizationTask {
  public:

@@ -1,7 +1,6 @@
 #include "tasks/walk_speed.hpp"
 
 #include <algorithm>
-#include <array>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -34,19 +33,13 @@ WalkRunResult seeded_run(const ForwardSpeedConfig& c, int i, std::vector<WalkSeg
   return run_walk(run);
 }
 
-agent::WalkCommand command(double forward, double side, double turn, const std::string& set) {
-  agent::WalkCommand c{forward, side, turn};
-  c.set = set;
-  return c;
-}
-
 }  // namespace
 
 ForwardSpeed forward_from_standstill(const ForwardSpeedConfig& c) {
   check(c, "forward_from_standstill");
   ForwardSpeed f;
   for (int i = 0; i < c.runs; ++i) {
-    const WalkRunResult r = seeded_run(c, i, {{c.window_s, command(1.0, 0.0, 0.0, c.set)}});
+    const WalkRunResult r = seeded_run(c, i, {{c.window_s, agent::WalkCommand{1.0, 0.0, 0.0, c.set}}});
     const double speed = forward_distance(r, 0.0, c.window_s) / c.window_s;
     f.speeds_mps.push_back(speed);
     f.falls += r.fell ? 1 : 0;
@@ -59,31 +52,59 @@ ForwardSpeed forward_from_standstill(const ForwardSpeedConfig& c) {
   return f;
 }
 
+std::string_view other_walk_name(OtherWalk walk) {
+  switch (walk) {
+    case OtherWalk::Backward:
+      return "backward";
+    case OtherWalk::Left:
+      return "left";
+    case OtherWalk::Right:
+      return "right";
+    case OtherWalk::TurnLeft:
+      return "turn left";
+    case OtherWalk::TurnRight:
+      return "turn right";
+    case OtherWalk::RandomCommands:
+      return "random commands";
+  }
+  return "?";
+}
+
+WalkRunResult other_walk_run(const ForwardSpeedConfig& c, OtherWalk walk, int i) {
+  check(c, "other_walk_run");
+  const auto full = [&](double forward, double side, double turn) {
+    return seeded_run(c, i, {{c.window_s, agent::WalkCommand{forward, side, turn, c.set}}});
+  };
+  switch (walk) {
+    case OtherWalk::Backward:
+      return full(-1.0, 0.0, 0.0);
+    case OtherWalk::Left:
+      return full(0.0, 1.0, 0.0);
+    case OtherWalk::Right:
+      return full(0.0, -1.0, 0.0);
+    case OtherWalk::TurnLeft:
+      return full(0.0, 0.0, 1.0);
+    case OtherWalk::TurnRight:
+      return full(0.0, 0.0, -1.0);
+    case OtherWalk::RandomCommands:
+      break;
+  }
+  return seeded_run(c, i, random_walk_segments(c.seed + static_cast<std::uint64_t>(i), c.window_s, c.set));
+}
+
 WalkRobustness walk_robustness(const ForwardSpeedConfig& c) {
   check(c, "walk_robustness");
-  struct Way {
-    const char* name;
-    double forward, side, turn;
-  };
-  constexpr std::array<Way, 5> kWays{{{"backward", -1.0, 0.0, 0.0},
-                                      {"left", 0.0, 1.0, 0.0},
-                                      {"right", 0.0, -1.0, 0.0},
-                                      {"turn left", 0.0, 0.0, 1.0},
-                                      {"turn right", 0.0, 0.0, -1.0}}};
   WalkRobustness w;
-  const auto note = [&](const WalkRunResult& r, const std::string& what, int i) {
-    ++w.runs;
-    w.self_collisions += r.self_collisions;
-    if (!r.fell) return;
-    ++w.falls;
-    w.fell.push_back(what + " seed " + std::to_string(c.seed + static_cast<std::uint64_t>(i)));
-  };
   for (int i = 0; i < c.runs; ++i) {
-    for (const Way& way : kWays) {
-      note(seeded_run(c, i, {{c.window_s, command(way.forward, way.side, way.turn, c.set)}}), way.name, i);
+    for (const OtherWalk walk : kOtherWalks) {
+      const WalkRunResult r = other_walk_run(c, walk, i);
+      ++w.runs;
+      w.self_collisions += r.self_collisions;
+      if (!r.fell) continue;
+      ++w.falls;
+      w.fell.push_back(std::string(other_walk_name(walk)) + " seed " +
+                       std::to_string(c.seed + static_cast<std::uint64_t>(i)));
     }
-    note(seeded_run(c, i, random_walk_segments(c.seed + static_cast<std::uint64_t>(i), c.window_s, c.set)),
-         "random commands", i);
   }
   return w;
 }

@@ -6,11 +6,15 @@
 // settle time +-0.3 s: the physics is deterministic, so seeds must change more than vision noise), each
 // with its own seed; a run that fell counts its distance until the fall and is counted in `falls`.
 // What `experiment walk-progression` reports per set (`bench walk` prints the same figure as fwd10).
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "tasks/walk_trials.hpp"
 
 namespace kicklab::tasks {
 
@@ -42,6 +46,15 @@ ForwardSpeed forward_from_standstill(const ForwardSpeedConfig& config);
 // (tasks/walk_trials.hpp, stops included), `runs` seeded runs of each with the same start variations;
 // what tests/agent_walk_sim asks of every shipped set. A set that falls here is not fit to be the agent's
 // walk, however fast it goes forward.
+enum class OtherWalk { Backward, Left, Right, TurnLeft, TurnRight, RandomCommands };
+inline constexpr std::array<OtherWalk, 6> kOtherWalks{OtherWalk::Backward, OtherWalk::Left,
+                                                      OtherWalk::Right, OtherWalk::TurnLeft,
+                                                      OtherWalk::TurnRight, OtherWalk::RandomCommands};
+std::string_view other_walk_name(OtherWalk walk);  // "backward", "left", ..., "random commands"
+// Run i of one other walk (seed + i, the start variations above): what walk_robustness runs, and what the
+// go-to-target task's check walks run on its own seeds.
+WalkRunResult other_walk_run(const ForwardSpeedConfig& config, OtherWalk walk, int i);
+
 struct WalkRobustness {
   int runs = 0;
   int falls = 0;

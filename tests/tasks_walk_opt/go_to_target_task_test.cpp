@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -219,6 +220,75 @@ TEST(GoToTargetCourse, SpinLegsTurnInPlaceAndScoreNothing) {
     ADD_FAILURE() << "no error for probabilities over 1";
   } catch (const opt::OptError& e) {
     EXPECT_NE(std::string(e.what()).find("spin_probability"), std::string::npos) << e.what();
+  }
+}
+
+// Check walks (check_walks, check_s): after the course, that many of the install rule's other walks drawn
+// from the trial's seed (distinct, every kind reachable), each from standstill with the learned set; a fall
+// costs fall_penalty_m and fails the trial. The shipped walk falls in none, so its fitness is the course's.
+TEST(GoToTargetTask, CheckWalksRunTheInstallRulesWalksAfterTheCourse) {
+  std::string text = replaced(read_text(task_path()), "duration_s = 30.0", "duration_s = 4.0");
+  const std::string plain = text;
+  text = replaced(text, "noise = true", "noise = true\ncheck_walks = 2\ncheck_s = 3.0");
+  const opt::TaskFile file = opt::parse_task_file(text, task_path().string());
+  auto task = make_go_to_target_task(file);
+  EXPECT_EQ(task->settings().check_walks, 2);
+  EXPECT_DOUBLE_EQ(task->settings().check_s, 3.0);
+  std::set<OtherWalk> seen;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const std::vector<OtherWalk> w = draw_check_walks(task->settings(), seed);
+    ASSERT_EQ(w.size(), 2u);
+    EXPECT_NE(w[0], w[1]);
+    EXPECT_EQ(draw_check_walks(task->settings(), seed), w);
+    seen.insert(w.begin(), w.end());
+  }
+  EXPECT_EQ(seen.size(), kOtherWalks.size());
+  const GoToTargetResult r = task->run(file.space.initial(), 5);
+  const opt::TaskFile plain_file = opt::parse_task_file(plain, task_path().string());
+  const GoToTargetResult course = make_go_to_target_task(plain_file)->run(plain_file.space.initial(), 5);
+  std::printf("course %.3f, with checks %.3f (%d of %d fell)\n", course.fitness, r.fitness, r.check_falls, r.check_runs);
+  EXPECT_EQ(course.check_runs, 0);
+  EXPECT_EQ(r.check_runs, 2);
+  EXPECT_EQ(r.check_falls, 0);
+  EXPECT_TRUE(r.check_fell.empty());
+  EXPECT_DOUBLE_EQ(r.fitness, course.fitness - task->settings().fall_penalty_m * r.check_falls);
+  const opt::TrialOutcome trial = task->trial(file.space.initial(), 5);
+  EXPECT_DOUBLE_EQ(trial.value, r.fitness);
+  EXPECT_TRUE(trial.success);
+  // A set learned without checks (issue 9's goToTarget run with spins: 0.58 m/s forward, but it fell in 19
+  // of 20 ten-second turns in place): with all six check walks of 10 s, its falls are charged and fail it.
+  const std::map<std::string, double> learned{
+      {"max_step_size_angle", 0.7949}, {"max_step_size_x", 99.40},   {"max_step_size_y", 58.83},
+      {"shift_amount", 0.6582},        {"walk_height", 206.45},      {"step_height", 73.05},
+      {"fraction_still", 0.3425},      {"fraction_on_ground", 0.1911}, {"phase_length", 0.11916},
+      {"default_com_pos_x", -0.1433},  {"pid_step_size_x", 0.05316}, {"pid_step_size_y", 0.05324},
+      {"pid_step_size_rot", 0.05907},  {"fwd_offset", 1.1864}};
+  std::string all = replaced(plain, "noise = true", "noise = true\ncheck_walks = 6\ncheck_s = 10.0");
+  all = replaced(all, "duration_s = 4.0", "duration_s = 2.0");
+  const opt::TaskFile all_file = opt::parse_task_file(all, task_path().string());
+  auto all_task = make_go_to_target_task(all_file);
+  std::vector<double> x;
+  for (const std::string& name : all_file.space.names()) x.push_back(learned.at(name));
+  const GoToTargetResult f = all_task->run(x, 1);
+  std::printf("the learned set: %d of %d check walks fell:", f.check_falls, f.check_runs);
+  for (const std::string& w : f.check_fell) std::printf(" [%s]", w.c_str());
+  std::printf("; course %.3f fell %d; fitness %.3f\n", f.progress_m - f.stop_moved_m, f.fell, f.fitness);
+  EXPECT_EQ(f.check_runs, 6);
+  EXPECT_GE(f.check_falls, 1);
+  EXPECT_EQ(f.check_fell.size(), static_cast<std::size_t>(f.check_falls));
+  EXPECT_NEAR(f.fitness,
+              f.progress_m - f.stop_moved_m - all_task->settings().fall_penalty_m * (f.check_falls + (f.fell ? 1 : 0)),
+              1e-9);
+  EXPECT_FALSE(all_task->trial(x, 1).success);
+  // Bad values are errors naming the key.
+  for (const char* bad : {"check_walks = 7", "check_walks = 1.5", "check_s = 0.1"}) {
+    try {
+      make_go_to_target_task(opt::parse_task_file(replaced(plain, "noise = true", std::string("noise = true\n") + bad),
+                                                  task_path().string()));
+      ADD_FAILURE() << "no error for " << bad;
+    } catch (const opt::OptError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string(bad).substr(0, 7)), std::string::npos) << e.what();
+    }
   }
 }
 
