@@ -2,6 +2,8 @@
 // team message codec.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <random>
 
@@ -113,6 +115,44 @@ TEST(TeamMessage, RoundTrip) {
   EXPECT_NEAR(d->position.y(), 3.5, 0.02);
   EXPECT_NEAR(d->ball.x(), 10.2, 0.02);
   EXPECT_NEAR(d->ball.y(), -6.7, 0.015);
+}
+
+// Team play's role suggestion rides along (18 characters): any permutation of the 10 field roles and the
+// goalie bit come back as sent, the plain fields too; a bad permutation is refused when encoding, a rank
+// beyond 10! or a damaged character when decoding.
+TEST(TeamMessage, RoleSuggestionRoundTrip) {
+  agent::TeamMessage m;
+  m.unum = 4;
+  m.game_time = 33.0;
+  m.position = {1.0, -2.0};
+  m.ball_known = true;
+  m.ball = {3.0, 4.0};
+  m.ball_seen_time = 32.9;
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    agent::RoleSuggestion r;
+    for (std::uint8_t i = 0; i < 10; ++i) r.slot_of_field_player[i] = i;
+    std::shuffle(r.slot_of_field_player.begin(), r.slot_of_field_player.end(), rng);
+    r.goalie_on_ball = trial % 3 == 0;
+    if (trial == 0) std::reverse(r.slot_of_field_player.begin(), r.slot_of_field_player.end());  // the last rank
+    m.roles = r;
+    const std::string text = agent::encode_team_message(m);
+    ASSERT_EQ(text.size(), agent::kTeamMessageWithRolesLength);
+    const auto d = agent::decode_team_message(text, 33.02, 0.1);
+    ASSERT_TRUE(d.has_value()) << text;
+    ASSERT_TRUE(d->roles.has_value());
+    EXPECT_EQ(*d->roles, r);
+    EXPECT_EQ(d->unum, 4);
+    EXPECT_NEAR(d->ball.x(), 3.0, 0.02);
+    std::string damaged = text;
+    damaged[15] = damaged[15] == 'a' ? 'b' : 'a';
+    EXPECT_FALSE(agent::decode_team_message(damaged, 33.02, 0.1));
+  }
+  m.roles = agent::RoleSuggestion{};  // all zeros: not a permutation
+  EXPECT_THROW(agent::encode_team_message(m), std::invalid_argument);
+  m.roles.reset();
+  EXPECT_EQ(agent::encode_team_message(m).size(), agent::kTeamMessageLength);
+  EXPECT_FALSE(agent::decode_team_message(agent::encode_team_message(m), 33.02, 0.1)->roles.has_value());
 }
 
 TEST(TeamMessage, GarbageAndStaleMessagesRejected) {

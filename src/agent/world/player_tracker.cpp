@@ -62,6 +62,8 @@ void PlayerTracker::update(const protocol::Perception& perception, const GameInf
     e.ball_known = m->ball_known;
     e.ball = m->ball;
     e.ball_seen_time = m->ball_seen_time;
+    e.roles = m->roles;
+    e.roles_time = e.last_seen_time;
   }
   for (std::vector<PlayerEstimate>* list : {&players.teammates, &players.opponents}) {
     std::erase_if(*list, [&](const PlayerEstimate& p) {

@@ -18,6 +18,8 @@
 
 #include "protocol/side.hpp"
 
+#include "agent/world/team_message.hpp"
+
 namespace kicklab::agent {
 
 // The parsed perception, as the runtime hands it to the world model (a representation name only, for the
@@ -135,6 +137,9 @@ struct PlayerEstimate {
   bool ball_known = false;
   Eigen::Vector2d ball = Eigen::Vector2d::Zero();
   double ball_seen_time = -1.0;  // game time the speaker last saw it
+  // Its last message's role assignment (team play's vote), with the server time it was said.
+  std::optional<RoleSuggestion> roles;
+  double roles_time = -1.0;
 };
 
 struct Players {

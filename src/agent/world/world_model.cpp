@@ -81,7 +81,7 @@ std::vector<ModuleInfo> WorldModel::modules() {
 
 std::vector<std::string_view> WorldModel::inputs() { return {PerceptionInput::kName}; }
 
-std::string WorldModel::team_message() const {
+std::string WorldModel::team_message(const std::optional<RoleSuggestion>& roles) const {
   const Impl& m = *impl_;
   if (m.game.unum < 1 || m.game.unum > 11 || m.say_slot_cycles < 1 || m.say_slots < 1) return {};
   const long now = std::lround(m.game.server_time / m.cycle);
@@ -95,6 +95,7 @@ std::string WorldModel::team_message() const {
   t.ball = m.ball.position;
   // The ball's last sighting as game time: server and game clocks run together while the game runs.
   t.ball_seen_time = m.game.game_time - (m.game.server_time - m.ball.last_seen_time);
+  t.roles = roles;
   return encode_team_message(t);
 }
 

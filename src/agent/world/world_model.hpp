@@ -13,6 +13,7 @@
 // Odometry of the previous cycle (core/module.hpp's Uses).
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,7 +58,8 @@ class WorldModel {
   // before the number is known and outside our time slot: rcssserver3d lets a team be heard once every 2
   // cycles, so player n speaks when the server cycle mod (2 * 11) is 2 (n - 1) (UT Austin Villa's slots;
   // world.team_message.* parameters).
-  std::string team_message() const;
+  // `roles`: team play's assignment to append for the vote (team_message.hpp), none for the short message.
+  std::string team_message(const std::optional<RoleSuggestion>& roles = std::nullopt) const;
   // The torso's height above the ground from the last vision frame (m).
   double torso_height() const;
 
