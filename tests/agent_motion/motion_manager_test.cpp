@@ -206,6 +206,40 @@ TEST(MotionManager, ASkillIsNotCutShortButTheStandGivesWayAtOnce) {
   EXPECT_EQ(motion.playing(), "a");
 }
 
+// A skill asked for while walking waits for the walk's stopping steps and cool-down; an urgent one (the
+// goalie's dive) starts in the very next cycle.
+TEST(MotionManager, AnUrgentSkillInterruptsTheWalkAtOnce) {
+  Robot r(0);
+  r.skills.load_text("STARTSKILL a\nSTARTSTATE\nsettar lle3 10 end\nwait 0.1 end\nENDSTATE\nENDSKILL\n", "a.skl");
+  for (const bool urgent : {false, true}) {
+    MotionManager motion(r.model, r.params, r.skills, walk::load_walk_sets(0));
+    BodyState body;
+    body.joint_angles.assign(r.model.joints.size(), 0.0);
+    GameInfo game;
+    MotionRequest walk;
+    walk.kind = MotionRequest::Kind::Walk;
+    walk.walk = WalkCommand{1.0, 0.0, 0.0, "initial"};
+    for (int i = 0; i < 50; ++i) motion.update(walk, body, game);  // 1 s of walking
+    ASSERT_TRUE(motion.status().stepping);
+    MotionRequest a;
+    a.kind = MotionRequest::Kind::Skill;
+    a.skill = "a";
+    a.urgent = urgent;
+    int cycles = 0;
+    while (motion.playing() != "a" && cycles < 200) {
+      motion.update(a, body, game);
+      ++cycles;
+    }
+    std::printf("%s skill started after %d cycles of walking\n", urgent ? "urgent" : "plain", cycles);
+    if (urgent) {
+      EXPECT_EQ(cycles, 1);
+    } else {
+      EXPECT_GE(cycles, 25);  // the 0.5 s cool-down at least
+      EXPECT_LT(cycles, 200);
+    }
+  }
+}
+
 TEST(MotionManager, MissingStandSkillIsAnErrorAtConstruction) {
   const robot::RobotModel model = robot::load_nao(0);
   const Parameters params = load_agent_parameters(0);

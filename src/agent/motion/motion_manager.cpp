@@ -116,8 +116,9 @@ bool MotionManager::update_walk(const MotionRequest& request, const BodyState& b
     controller_.reset();
     standstill_time_ = 0.0;
   }
-  if (!wants_walk && body.fall != FallState::Upright) {
-    walking_ = false;  // fallen: the get-up (or whatever is asked) takes over at once
+  const bool urgent_skill = request.kind == MotionRequest::Kind::Skill && request.urgent && request.skill != kStandSkill;
+  if (!wants_walk && (body.fall != FallState::Upright || urgent_skill)) {
+    walking_ = false;  // fallen or an urgent skill: the get-up (or whatever is asked) takes over at once
     walker_.reset();
     return false;
   }

@@ -11,7 +11,8 @@
 //         standstill at once. A Stand while walking stops the walk (the slowing steps, then the walk's
 //         standstill, which is the stand from then on: the release's STAND is the walk's posture); a
 //         Skill while walking stops it too and starts after motion.walk_cooldown_s at the standstill (the
-//         release's 0.5 s); a fall always wins at once (the get-up).
+//         release's 0.5 s); a fall always wins at once (the get-up), and so does a Skill marked urgent
+//         (a goalie's dive).
 //   Kick: Jouandeau & Hugel's parametrised kick (param_kick/param_kick.hpp) with the leg `request.kick`
 //         names ("right" or "left"), its numbers the agent Parameters' "param_kick.*" (so a candidate's
 //         param_overlay reaches it). It starts when a Skill would (at once from the stand; a walk stops

@@ -22,6 +22,9 @@ struct MotionRequest {
   static constexpr std::string_view kName = "MotionRequest";
   enum class Kind { Stand, Skill, Walk, Kick } kind = Kind::Stand;
   std::string skill;  // Kind::Skill: a SkillLibrary name ("getup_front", "dive_left", ...)
+  // Kind::Skill: start it at once even from a walk (no stopping steps, no cool-down): a goalie's dive, whose
+  // half second of waiting would let the ball past.
+  bool urgent = false;
   WalkCommand walk;   // Kind::Walk
   // Kind::Kick: Jouandeau & Hugel's parametrised three-position kick (motion/param_kick), by name.
   std::string kick;
