@@ -11,6 +11,7 @@
 
 #include "agent/behavior/basic_player.hpp"
 #include "agent/behavior/formation.hpp"
+#include "agent/motion/ik_kicks.hpp"
 #include "agent/motion/motion_manager.hpp"
 #include "agent/motion/skill.hpp"
 #include "agent/motion/walk/walk_sets.hpp"
@@ -88,6 +89,7 @@ struct Agent::Impl {
   BasicPlayer behavior;
   MotionManager motion;
   protocol::PerceptionParser parser;
+  std::optional<IkKicks> ik_kicks;  // built on first use (Agent::ik_kicks)
   std::optional<double> last_time;
   std::string reply;
 };
@@ -101,6 +103,11 @@ Agent::Agent(AgentConfig config) : config_(std::move(config)) {
 }
 
 Agent::~Agent() = default;
+
+const IkKicks& Agent::ik_kicks() {
+  if (!impl_->ik_kicks) impl_->ik_kicks.emplace(impl_->model, impl_->skills, impl_->params, config_.data_dir);
+  return *impl_->ik_kicks;
+}
 
 std::string Agent::connect() {
   return fmt::format("(scene rsg/agent/nao/nao_hetero.rsg {})", config_.robot_type);
@@ -148,7 +155,7 @@ std::string Agent::act(std::string_view perception) {
     out += fmt::format("({} {:.4f})", m.model.joints[j].effector, value);
   }
   // The behaviour's own message, else the world model's team message (pose, fall, ball) when it is our turn.
-  const std::string say = decided.say ? *decided.say : m.world.team_message();
+  const std::string say = decided.say ? *decided.say : m.world.team_message(decided.roles);
   if (!say.empty()) out += fmt::format("(say {})", say);
   if (config_.sync) out += "(syn)";
   return out;

@@ -25,6 +25,7 @@ class WorldModel;
 class MotionManager;
 class BasicPlayer;
 class Behavior;
+class IkKicks;
 
 struct AgentConfig {
   std::string team = "kicklab";
@@ -64,6 +65,9 @@ class Agent {
   const BasicPlayer& behavior() const;
   // The behaviour the player runs while upright (BasicPlayer::set_task): a walk course, goToTarget, ...
   void set_task(std::unique_ptr<Behavior> task);
+  // The IK kicks of this robot (built on first use from the agent's model, skills and parameters; they live
+  // as long as the agent, so a task may hold them).
+  const IkKicks& ik_kicks();
   const AgentConfig& config() const { return config_; }
   std::uint64_t cycles() const { return cycles_; }
   std::uint64_t faults() const { return faults_; }

@@ -30,7 +30,8 @@ BasicPlayer::BasicPlayer(KickoffFormation formation, const Parameters& params, c
     : formation_(std::move(formation)),
       has_side_getup_(skills.has("getup_side")),
       configured_unum_(configured_unum),
-      getup_delay_(params.get("behavior.getup_delay_s")) {}
+      getup_delay_(params.get("behavior.getup_delay_s")),
+      getup_settle_(params.get("behavior.getup_settle_s")) {}
 
 bool BasicPlayer::execute(const BehaviorInput& in, BehaviorOutput& out) {
   out = BehaviorOutput{};
@@ -56,6 +57,7 @@ bool BasicPlayer::execute(const BehaviorInput& in, BehaviorOutput& out) {
     out.motion.skill = getting_up_;
     return false;
   }
+  if (!getting_up_.empty()) settle_until_ = in.game.server_time + getup_settle_;  // a get-up just ended
   getting_up_.clear();
   const std::string_view getup = getup_skill_for(in.body.fall, has_side_getup_);
   if (!getup.empty() && in.body.fallen_for >= getup_delay_) {
@@ -64,11 +66,18 @@ bool BasicPlayer::execute(const BehaviorInput& in, BehaviorOutput& out) {
     out.motion.skill = getting_up_;
     return false;
   }
+  if (getup.empty() && in.game.server_time < settle_until_) {
+    // Just up: stand still a moment before walking, or the first steps topple the robot again.
+    out.motion.kind = MotionRequest::Kind::Stand;
+    out.motion.head_scan = true;
+    return false;
+  }
   if (task_ && task_->is_ready(in)) {
     BehaviorOutput decided;  // the task decides motion and speech; beaming stays ours
     task_->execute(in, decided);
     out.motion = std::move(decided.motion);
     out.say = std::move(decided.say);
+    out.roles = decided.roles;
     return false;
   }
   out.motion.kind = MotionRequest::Kind::Stand;

@@ -5,7 +5,8 @@
 //   - stands (the crouched posture of the "stand" skill) and scans with its head for localization;
 //   - gets up when it has been lying for behavior.getup_delay_s: "getup_front" / "getup_back", and from
 //     the side "getup_side" when the skill library has it, else "getup_back" (the back get-up starts with
-//     rolling onto the back). A get-up is played to its end before anything else is asked;
+//     rolling onto the back). A get-up is played to its end before anything else is asked, then the robot
+//     stands for behavior.getup_settle_s before its task walks again;
 //   - otherwise runs its task, a behaviour given by the runtime (a walk course, goToTarget, team play
 //     later), when there is one and it is ready; else it stands.
 #include <memory>
@@ -53,6 +54,8 @@ class BasicPlayer : public Behavior {
   bool has_side_getup_ = false;
   int configured_unum_ = 0;
   double getup_delay_ = 0.0;
+  double getup_settle_ = 0.0;
+  double settle_until_ = -1.0;  // server time: standing after a get-up until then
   std::string last_mode_;
   bool beamed_in_mode_ = false;
   std::string getting_up_;

@@ -23,6 +23,8 @@ struct BehaviorInput {
 struct BehaviorOutput {
   MotionRequest motion;
   std::optional<std::string> say;  // <= 20 printable characters (protocol rules)
+  // Team play's role assignment, appended to the world model's say message in our slot (the vote).
+  std::optional<RoleSuggestion> roles;
   // Beam to (x, y, rot_deg), team frame: honoured by the server only in BeforeKickOff and after a goal.
   struct Beam {
     double x = 0.0, y = 0.0, rot_deg = 0.0;
