@@ -8,7 +8,12 @@
 #include <iterator>
 
 #include "agent/agent.hpp"
+#include "agent/behavior/ball_formation.hpp"
+#include "agent/behavior/formation.hpp"
+#include "agent/behavior/kick_ball.hpp"
 #include "agent/behavior/play_ball.hpp"
+#include "agent/behavior/team_play.hpp"
+#include "agent/motion/ik_kicks.hpp"
 #include "agent/motion/motion_manager.hpp"
 #include "referee/rules.hpp"
 #include "referee/team_composition.hpp"
@@ -64,8 +69,18 @@ TeamFormation load_team(std::string_view strategy, const std::filesystem::path& 
   }
   const auto known = known_strategies(data_dir);
   if (std::find(known.begin(), known.end(), strategy) == known.end()) {
-    throw TeamError(fmt::format("unknown team strategy '{}' (known: {}; files in {})", strategy,
-                                known.empty() ? "none" : join(known), teams_dir(data_dir).string()));
+    // A team strategy of data/formations/ without a team file of its own: the "final" team playing it.
+    if (std::filesystem::is_regular_file(agent::formations_dir(data_dir) / (std::string(strategy) + ".toml")) &&
+        std::find(known.begin(), known.end(), kStrategyTeam) != known.end()) {
+      TeamFormation team = load_team_file(teams_dir(data_dir) / (std::string(kStrategyTeam) + ".toml"));
+      team.play = std::string(strategy);
+      agent::load_named_strategy(strategy, data_dir);  // its errors now, not in every player
+      team.data_dir = data_dir;
+      return team;
+    }
+    throw TeamError(fmt::format("unknown team strategy '{}' (known: {}; files in {}; or a strategy of {})", strategy,
+                                known.empty() ? "none" : join(known), teams_dir(data_dir).string(),
+                                agent::formations_dir(data_dir).string()));
   }
   TeamFormation team = load_team_file(teams_dir(data_dir) / (std::string(strategy) + ".toml"));
   team.data_dir = data_dir;
@@ -93,7 +108,13 @@ TeamFormation load_team_file(const std::filesystem::path& file) {
     if (r.has("play")) {
       r.get("play", team.play);
       if (team.play != "stand" && team.play != "dribble") {
-        r.fail("play", fmt::format("'{}' is not stand or dribble", team.play));
+        // A team strategy of data/formations/ (agent/behavior/ball_formation.hpp): checked here, once.
+        try {
+          agent::load_named_strategy(team.play, team.data_dir);
+        } catch (const agent::FormationError& e) {
+          r.fail("play", fmt::format("'{}' is not stand, dribble or a strategy of {}: {}", team.play,
+                                     agent::formations_dir(team.data_dir).string(), e.what()));
+        }
       }
       if (!team.agent && team.play != "stand") r.fail("play", "only an agent team plays the ball");
     }
@@ -174,6 +195,23 @@ std::map<std::string, std::string> walk_layers_for_type(const std::filesystem::p
   return layers;
 }
 
+namespace {
+
+// The walk sets a player may use: the team's, each checked against the robot's, or all of them.
+std::vector<std::string> walk_sets_of(const agent::Agent& agent, const BuiltinPlayerConfig& config) {
+  std::vector<std::string> sets = config.walk_sets;
+  if (sets.empty()) sets = agent.motion().walk().set_names();
+  for (const std::string& set : sets) {
+    if (!agent.motion().walk().has_set(set)) {
+      throw TeamError(fmt::format("team '{}': walk_sets names '{}', not a walk set of robot type {}", config.team, set,
+                                  config.slot.robot_type));
+    }
+  }
+  return sets;
+}
+
+}  // namespace
+
 BuiltinPlayer::BuiltinPlayer(const BuiltinPlayerConfig& config) {
   if (config.agent) {
     agent::AgentConfig a;
@@ -185,15 +223,13 @@ BuiltinPlayer::BuiltinPlayer(const BuiltinPlayerConfig& config) {
     a.walk_set_layers = walk_layers_for_type(config.walk_layers, config.slot.robot_type);
     agent_ = std::make_unique<agent::Agent>(std::move(a));
     if (config.play == "dribble") {
-      std::vector<std::string> sets = config.walk_sets;
-      if (sets.empty()) sets = agent_->motion().walk().set_names();
-      for (const std::string& set : sets) {
-        if (!agent_->motion().walk().has_set(set)) {
-          throw TeamError(fmt::format("team '{}': walk_sets names '{}', not a walk set of robot type {}", config.team,
-                                      set, config.slot.robot_type));
-        }
-      }
-      agent_->set_task(std::make_unique<agent::PlayBall>(agent_->parameters(), std::move(sets)));
+      agent_->set_task(std::make_unique<agent::PlayBall>(agent_->parameters(), walk_sets_of(*agent_, config)));
+    } else if (config.play != "stand") {
+      const agent::IkKicks& kicks = agent_->ik_kicks();
+      agent_->set_task(std::make_unique<agent::TeamPlay>(
+          agent::load_named_strategy(config.play, config.data_dir), agent::FormationField{},
+          agent::load_default_kickoff_formation(config.data_dir), agent_->parameters(), walk_sets_of(*agent_, config),
+          kicks.kicks(), agent::reach_test_of(kicks, agent::KickBallParams::from(agent_->parameters()).reach_samples)));
     }
   }
   server::ScriptedAgentConfig s;

@@ -6,12 +6,17 @@
 //            head scan, get-up; it beams to data/agent/formation.toml's spots (the team file must list
 //            the same ones; a test keeps data/teams/kicklab.toml equal to it).
 // An agent team's file may also say (all optional):
-//   play = "stand" | "dribble"   what the agent does with the ball: nothing (default), or every player
-//                                dribbles it toward the opponent goal (agent/behavior/play_ball.hpp);
+//   play = "stand" | "dribble" | STRATEGY
+//                                what the agent does with the ball: nothing (default), every player
+//                                dribbles it toward the opponent goal (agent/behavior/play_ball.hpp), or
+//                                team play with a strategy of data/formations/ (final, allball, static,
+//                                defense, boxes, nokick: agent/behavior/team_play.hpp);
 //   walk_sets = ["initial", ...] the walk sets the player may use (default: every set of the data);
 //   walk_layers = "DIR"          walk layers per robot type and set: DIR/type<N>/<set>.toml, each layered
 //                                last on that set (a walk progression's learned sets; relative to the file).
-// A team is named by its strategy (data/teams/<strategy>.toml) or by the path of a team file (*.toml).
+// A team is named by its strategy (data/teams/<strategy>.toml) or by the path of a team file (*.toml). A
+// name with no team file but a strategy of data/formations/ (allball, static, ...) is data/teams/final.toml
+// playing that strategy.
 // A player is an InProcessAgent: it speaks only the agent protocol, so the same object plays in-process
 // (play_match) and over TCP (`kicklab player`).
 #include <cstddef>
@@ -49,7 +54,7 @@ struct TeamFormation {
   bool agent = false;                      // behaviour "agent": kicklab's agent plays (behaviour unused)
   std::filesystem::path data_dir;          // the data folder the file came from (the agent's data)
   std::filesystem::path file;              // the team file (what a `kicklab player` process loads again)
-  std::string play = "stand";              // agent teams: "stand" or "dribble"
+  std::string play = "stand";              // agent teams: "stand", "dribble" or a strategy name
   std::vector<std::string> walk_sets;      // agent teams: the sets the walk may use (empty: every set)
   std::filesystem::path walk_layers;       // agent teams: DIR of type<N>/<set>.toml layers ("" none)
   std::vector<PlayerSlot> players;         // in unum order, 1..11
@@ -64,6 +69,8 @@ class TeamError : public std::runtime_error {
 
 // The folder of team files: data_dir/teams (KICKLAB_DATA_DIR when data_dir is empty).
 std::filesystem::path teams_dir(const std::filesystem::path& data_dir = {});
+// The team file a data/formations/ strategy without one of its own is played with.
+inline constexpr std::string_view kStrategyTeam = "final";
 // The strategies with a file in teams_dir, sorted.
 std::vector<std::string> known_strategies(const std::filesystem::path& data_dir = {});
 // A strategy name, or a path ending in ".toml": the team file (TeamError when it does not exist).

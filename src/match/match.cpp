@@ -266,6 +266,7 @@ MatchResult play_match(const MatchConfig& config) {
       }
     }
     if (config.on_cycle) config.on_cycle(g);
+    if (config.on_simulation) config.on_simulation(sim);
     progress.update(sim, start);
     if (sim.server_time() > give_up_server_time) break;  // incomplete: completed stays false
   }

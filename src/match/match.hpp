@@ -18,6 +18,10 @@
 #include "referee/rules.hpp"
 #include "sim/spec.hpp"
 
+namespace kicklab::server {
+class Simulation;
+}  // namespace kicklab::server
+
 namespace kicklab::match {
 
 struct TeamSpec {
@@ -56,6 +60,9 @@ struct MatchConfig {
   std::vector<TrainerEvent> trainer_events;
   // Called after every cycle with the game state (tests and tools that watch play modes and the clock).
   std::function<void(const referee::GameState&)> on_cycle;
+  // Training-only: called after every cycle with the whole simulation (tests that watch the robots and the
+  // ball, e.g. that no player stays off the field); after on_cycle.
+  std::function<void(const server::Simulation&)> on_simulation;
 };
 
 struct GoalEvent {

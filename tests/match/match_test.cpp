@@ -352,6 +352,10 @@ TEST(MatchTeams, TeamFileErrorsNameTheFileAndTheKey) {
     return "behaviour = \"agent\"\n" + extra + players_of_types(legal);
   };
   EXPECT_EQ(error_of("dribble.toml", agent_team("play = \"dribble\"\nwalk_sets = [\"initial\"]\n")), "no error");
+  // A team strategy of data/formations/ (issue 10).
+  for (const char* strategy : {"final", "allball", "static", "defense", "boxes", "nokick"}) {
+    EXPECT_EQ(error_of("team.toml", agent_team(std::string("play = \"") + strategy + "\"\n")), "no error") << strategy;
+  }
   const std::string dance = error_of("dance.toml", agent_team("play = \"dance\"\n"));
   EXPECT_NE(dance.find("play"), std::string::npos) << dance;
   EXPECT_NE(dance.find("dance"), std::string::npos) << dance;
@@ -489,7 +493,7 @@ TEST(MatchBinary, BadFlagsAndBadTeamsGiveClearErrors) {
   EXPECT_NE(both.out.find("excludes"), std::string::npos) << both.out;
   const ProcessOutput team = kicklab("match --left dance --no-replay");
   EXPECT_EQ(team.status, 1);
-  EXPECT_NE(team.out.find("unknown team strategy 'dance' (known: dribble, kicklab, stand, wiggle"), std::string::npos)
+  EXPECT_NE(team.out.find("unknown team strategy 'dance' (known: dribble, final, kicklab, stand, wiggle"), std::string::npos)
       << team.out;
 }
 
