@@ -1,7 +1,8 @@
 // `kicklab experiment NAME ...`: the papers' experiments, one command each, printing the paper's table beside
 // kicklab's and writing figures and results under a run folder printed at the end. Issue 8:
 // `experiment kick-table4` (Jouandeau & Hugel's Table IV and Figs. 3-6, src/experiments/kick_table4.hpp);
-// issue 9: `experiment walk-progression` (UT Austin Villa's Fig. 2, src/experiments/walk_progression.hpp).
+// issue 9: `experiment walk-progression` (UT Austin Villa's Fig. 2, src/experiments/walk_progression.hpp);
+// issue 10: `experiment formations` (UT Austin Villa's Table 1, src/experiments/formations.hpp).
 //
 // Exit codes: 0 when the experiment ended (also by Ctrl-C: each class's run folder keeps its history, and
 // the same command with --out FOLDER continues), 1 when it failed, 2 for bad flags or files.
@@ -20,6 +21,7 @@
 #include <string>
 
 #include "apps/commands.hpp"
+#include "experiments/formations.hpp"
 #include "experiments/kick_table4.hpp"
 #include "experiments/walk_progression.hpp"
 #include "experiments/task_run.hpp"
@@ -206,17 +208,58 @@ int run_walk_progression(const WalkProgressionArgs& a) {
   }
   if (a.json) {
     nlohmann::json j = experiments::walk_sets_json(r.rows, r.wall_s);
-    if (o.games > 0) j["games"] = experiments::walk_games_json(r.games);
+    if (o.games > 0) j["games"] = experiments::game_comparisons_json(r.games);
     fmt::print("{}\n", j.dump(2));
   } else {
     fmt::print("{}", experiments::format_walk_sets(r.rows));
-    if (o.games > 0) fmt::print("{}", experiments::format_walk_games(r.games));
+    if (o.games > 0) fmt::print("{}", experiments::format_game_comparisons(
+                                         r.games, "games: goal difference left - right, mean (standard error) (kicklab | UT "
+                                                  "Austin Villa 2011, 100 games)"));
     for (const auto& f : r.installed) fmt::print("installed {}\n", f.string());
     fmt::print("wall time {:.1f} s; sets.csv, results.json, walk/type<N>/*.toml and the stage runs type<N>/ in\n",
                r.wall_s);
     fmt::print("experiment folder: {}\n", r.folder.string());
   }
   finish_mpi();
+  return 0;
+}
+
+// formations --quick: one game per variant with 20 s halves (checks that it runs, not who is better).
+constexpr int kQuickFormationGames = 1;
+constexpr double kQuickFormationHalf = 20.0;
+
+struct FormationsArgs {
+  experiments::FormationsOptions options;
+  int games = -1;
+  std::string out;
+  bool quick = false;
+  bool json = false;
+};
+
+int run_formations(const FormationsArgs& a) {
+  experiments::FormationsOptions o = a.options;
+  if (a.quick) {
+    o.games = kQuickFormationGames;
+    if (o.half_time_s <= 0.0) o.half_time_s = kQuickFormationHalf;
+  }
+  if (a.games > 0) o.games = a.games;
+  o.out = a.out;
+  o.progress = !a.json;
+  o.command_line = command_line();
+  try {
+    experiments::check_formations_options(o);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  const experiments::FormationsResult r = experiments::run_formations(o);
+  if (a.json) {
+    fmt::print("{}\n", experiments::formations_json(r).dump(2));
+  } else {
+    fmt::print("{}", experiments::format_formations(r));
+    fmt::print("wall time {:.1f} s; formations.csv, formations.png, results.json and the teams in\n", r.wall_s);
+    fmt::print("experiment folder: {}\n", r.folder.string());
+  }
+  std::fflush(stdout);
   return 0;
 }
 
@@ -304,6 +347,26 @@ void register_experiment_command(CLI::App& app) {
                  "a small experiment: one CMA-ES batch of one trial per stage, two 3 s timing runs per set");
   walk->add_flag("--json", w->json, "print {\"sets\": [{set, type, forward_10s_mps, falls, runs, ...}], \"wall_s\"} only");
   walk->callback([w] { guarded("walk-progression", [&] { return run_walk_progression(*w); }); });
+
+  auto f = std::make_shared<FormationsArgs>();
+  CLI::App* formations = experiment->add_subcommand(
+      "formations",
+      "UT Austin Villa's formation evaluation (paper 001 6.3, Table 1): the team strategy final against defense, "
+      "static, allball, boxes and nokick, N games each, goal difference final - variant beside the paper's; writes "
+      "formations.csv, formations.png and results.json under the experiment folder");
+  formations->add_option("--games", f->games, "games per variant (default 100)")->check(CLI::Range(1, 100000));
+  formations->add_option("--jobs,-j", f->options.jobs, "games at the same time (default: all cores)")
+      ->check(CLI::Range(1, 4096));
+  formations->add_option("--seed", f->options.seed, "the first game's seed (default 1; game i plays seed + i)");
+  formations->add_option("--variant", f->options.variants,
+                         "play only these variants (repeatable: defense, static, allball, boxes, nokick)");
+  formations->add_option("--half-time", f->options.half_time_s, "the games' half in s (default: the rules' 300)")
+      ->check(CLI::PositiveNumber);
+  formations->add_option("--out", f->out, "the experiment folder (default runs/formations-<date>-<time>-s<seed>)");
+  formations->add_flag("--quick", f->quick, "one game of 20 s halves per variant: checks that it runs");
+  formations->add_flag("--json", f->json,
+                       "print {\"rows\": [{variant, games, goal_diff_mean, goal_diff_se, ...}], \"wall_s\"} only");
+  formations->callback([f] { guarded("formations", [&] { return run_formations(*f); }); });
 }
 
 }  // namespace kicklab::apps

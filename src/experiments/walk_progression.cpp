@@ -13,7 +13,6 @@
 
 #include "agent/motion/walk/walk_sets.hpp"
 #include "experiments/task_run.hpp"
-#include "match/games.hpp"
 #include "opt/run/run_folder.hpp"
 #include "tasks/opt_task.hpp"
 #include "tasks/walk_speed.hpp"
@@ -215,34 +214,21 @@ void write_agents(const fs::path& folder, const std::vector<int>& types,
   }
 }
 
-WalkGamesRow play_games(const WalkProgressionOptions& o, const fs::path& folder, const PaperGames& p) {
-  match::GamesConfig c;
-  c.games = o.games;
-  c.jobs = o.game_jobs > 0 ? o.game_jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  c.first_seed = o.seed;
-  c.executable = o.executable.empty() ? fs::read_symlink("/proc/self/exe") : o.executable;
-  c.match_args = {"--left", (folder / "teams" / (std::string(p.left) + ".toml")).string(),
-                  "--right", (folder / "teams" / (std::string(p.right) + ".toml")).string()};
-  if (o.half_time_s > 0.0) {
-    c.match_args.push_back("--half-time");
-    c.match_args.push_back(fmt::format("{}", o.half_time_s));
-  }
-  c.progress = o.progress;
-  const match::GamesSummary s = match::run_games(c);
-  WalkGamesRow r;
-  r.left = p.left;
-  r.right = p.right;
-  r.games = s.games;
-  r.failed = s.failed;
-  r.goal_diff_mean = s.goal_diff_mean;
-  r.goal_diff_se = s.goal_diff_se;
-  r.wins = s.wins;
-  r.draws = s.draws;
-  r.losses = s.losses;
-  r.paper_mean = p.mean;
-  r.paper_se = p.se;
-  r.wall_s = s.wall_s;
-  return r;
+GameComparison play_games(const WalkProgressionOptions& o, const fs::path& folder, const PaperGames& p) {
+  ComparisonRequest q;
+  q.left = p.left;
+  q.right = p.right;
+  q.left_team = folder / "teams" / (std::string(p.left) + ".toml");
+  q.right_team = folder / "teams" / (std::string(p.right) + ".toml");
+  q.paper_mean = p.mean;
+  q.paper_se = p.se;
+  q.games = o.games;
+  q.jobs = o.game_jobs;
+  q.first_seed = o.seed;
+  q.half_time_s = o.half_time_s;
+  q.executable = o.executable;
+  q.progress = o.progress;
+  return play_comparison(q);
 }
 
 }  // namespace
@@ -461,12 +447,12 @@ WalkProgressionResult run_walk_progression(const WalkProgressionOptions& o, cons
       if (stop.load()) break;
       result.games.push_back(play_games(o, result.folder, p));
     }
-    opt::run_folder::write_atomically(result.folder / "games.csv", walk_games_csv(result.games));
+    opt::run_folder::write_atomically(result.folder / "games.csv", game_comparisons_csv(result.games));
   }
   result.wall_s = elapsed();
   opt::run_folder::write_atomically(result.folder / "sets.csv", walk_sets_csv(result.rows));
   nlohmann::json j = walk_sets_json(result.rows, result.wall_s);
-  if (o.games > 0) j["games"] = walk_games_json(result.games);
+  if (o.games > 0) j["games"] = game_comparisons_json(result.games);
   j["stages"] = stage_records;
   j["seed"] = o.seed;
   j["jobs"] = o.evaluator != nullptr ? o.evaluator->workers() : jobs;
@@ -531,47 +517,6 @@ nlohmann::json walk_sets_json(const std::vector<WalkSetRow>& rows, double wall_s
                     {"evaluations", r.evaluations}});
   }
   return {{"sets", sets}, {"wall_s", wall_s}};
-}
-
-std::string format_walk_games(const std::vector<WalkGamesRow>& rows) {
-  std::string out = "games: goal difference left - right, mean (standard error) (kicklab | UT Austin Villa 2011, 100 games)\n";
-  out += fmt::format("{:<24} {:>5} {:>15} {:>9} {:>6} | {:>13}\n", "left vs right", "games", "goal difference",
-                     "W/D/L", "failed", "paper");
-  for (const WalkGamesRow& r : rows) {
-    out += fmt::format("{:<24} {:>5} {:>7.2f} ({:>5.2f}) {:>3}/{}/{} {:>6} | {:>5.2f} ({:.2f})\n", r.left + " vs " + r.right,
-                       r.games, r.goal_diff_mean, r.goal_diff_se, r.wins, r.draws, r.losses, r.failed, r.paper_mean,
-                       r.paper_se);
-  }
-  return out;
-}
-
-std::string walk_games_csv(const std::vector<WalkGamesRow>& rows) {
-  std::string csv = "left,right,games,failed,goal_diff_mean,goal_diff_se,wins,draws,losses,wall_s,paper_goal_diff_mean,"
-                    "paper_goal_diff_se\n";
-  for (const WalkGamesRow& r : rows) {
-    csv += fmt::format("{},{},{},{},{:.6g},{:.6g},{},{},{},{:.1f},{},{}\n", r.left, r.right, r.games, r.failed,
-                       r.goal_diff_mean, r.goal_diff_se, r.wins, r.draws, r.losses, r.wall_s, r.paper_mean, r.paper_se);
-  }
-  return csv;
-}
-
-nlohmann::json walk_games_json(const std::vector<WalkGamesRow>& rows) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const WalkGamesRow& r : rows) {
-    out.push_back({{"left", r.left},
-                   {"right", r.right},
-                   {"games", r.games},
-                   {"failed", r.failed},
-                   {"goal_diff_mean", r.goal_diff_mean},
-                   {"goal_diff_se", r.goal_diff_se},
-                   {"wins", r.wins},
-                   {"draws", r.draws},
-                   {"losses", r.losses},
-                   {"wall_s", r.wall_s},
-                   {"paper_goal_diff_mean", r.paper_mean},
-                   {"paper_goal_diff_se", r.paper_se}});
-  }
-  return out;
 }
 
 }  // namespace kicklab::experiments

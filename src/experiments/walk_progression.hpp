@@ -42,6 +42,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/game_comparison.hpp"
 #include "opt/evaluator.hpp"
 #include "opt/task_file.hpp"
 
@@ -107,19 +108,10 @@ struct WalkSetRow {
   long evaluations = 0;
 };
 
-// One game comparison: left against right over `games` games.
-struct WalkGamesRow {
-  std::string left, right;  // "goToTarget" vs "initial", "final" vs "goToTarget"
-  int games = 0, failed = 0;
-  double goal_diff_mean = 0.0, goal_diff_se = 0.0;  // left - right
-  int wins = 0, draws = 0, losses = 0;               // of the left team
-  double paper_mean = 0.0, paper_se = 0.0;           // the paper's (100 games)
-  double wall_s = 0.0;
-};
 
 struct WalkProgressionResult {
   std::vector<WalkSetRow> rows;  // empty when interrupted
-  std::vector<WalkGamesRow> games;  // with options.games > 0
+  std::vector<GameComparison> games;  // with options.games > 0
   std::filesystem::path folder;
   std::vector<std::filesystem::path> installed;  // files written with `install`
   double wall_s = 0.0;
@@ -137,10 +129,6 @@ WalkProgressionResult run_walk_progression(const WalkProgressionOptions& options
 std::string format_walk_sets(const std::vector<WalkSetRow>& rows);
 std::string walk_sets_csv(const std::vector<WalkSetRow>& rows);
 nlohmann::json walk_sets_json(const std::vector<WalkSetRow>& rows, double wall_s);
-// The games' table, CSV and JSON rows (left, right, games, goal_diff_mean, goal_diff_se, ..., paper_*).
-std::string format_walk_games(const std::vector<WalkGamesRow>& rows);
-std::string walk_games_csv(const std::vector<WalkGamesRow>& rows);
-nlohmann::json walk_games_json(const std::vector<WalkGamesRow>& rows);
 
 // A learned set as a file of data/params/walk/type<N>/: `header` (comment lines), the learned values, then
 // the keys of `previous` (the file it replaces, "" none) that are not learned, as they were.
