@@ -25,6 +25,8 @@ TeamPlayParams TeamPlayParams::from(const Parameters& params) {
   p.taker_wait = params.get_positive(s + "taker_wait_s");
   p.taker_release = params.get_positive(s + "taker_release_m");
   p.vote_max_age = params.get_positive(s + "vote_max_age_s");
+  p.lost_turn_after = params.get_positive(s + "lost_turn_after_s");
+  p.lost_turn = params.get_positive(s + "lost_turn");
   p.kick_opponent_distance = params.get_positive(s + "kick_opponent_distance_m");
   p.shot_distance = params.get_positive(s + "shot_distance_m");
   p.dive_min_speed = params.get_positive(s + "dive_min_speed_mps");
@@ -194,6 +196,22 @@ bool TeamPlay::execute(const BehaviorInput& raw, BehaviorOutput& out) {
       return false;
     }
     diving_.clear();
+  }
+  // Lost (no landmark has fitted for a while, e.g. after the referee put us off the field facing away):
+  // turn in place while the head scans, until the landmarks come back into view.
+  if (!raw.self.localized) {
+    lost_for_ += raw.game.dt;
+  } else {
+    lost_for_ = 0.0;
+  }
+  if (lost_for_ > params_.lost_turn_after) {
+    action_ = Action::Relocalize;
+    kick_.reset();
+    aimed_.reset();
+    out.motion.kind = MotionRequest::Kind::Walk;
+    out.motion.walk = WalkCommand{0.0, 0.0, params_.lost_turn, sets_.front()};
+    out.motion.head_scan = true;
+    return false;
   }
   const std::optional<TeamView> view = team_view(raw, kickoff_, params_.ball_memory);
   if (!view) {

@@ -17,6 +17,9 @@
 // assignments, nearly the same; each player also says its own assignment and plays the one most players
 // suggest (team_roles.hpp vote, vote_max_age_s), so a player whose view differs does not take a role
 // another holds. The role assignment's dynamic consistency (property 3) keeps assignments from flipping.
+// A player whose world model has not been localized for lost_turn_after_s turns in place (lost_turn of the
+// full turn) with its head scanning until it is again: the referee puts fallen players off the field facing
+// anywhere, and one facing away from the field sees no landmark to find itself by.
 // Ready when the play mode lets anyone move (not before a kick-off, after a goal or at the end) and the
 // player knows its number and side.
 #include <Eigen/Core>
@@ -45,6 +48,8 @@ struct TeamPlayParams {
   double taker_wait = 0.0;
   double taker_release = 0.0;
   double vote_max_age = 0.0;
+  double lost_turn_after = 0.0;
+  double lost_turn = 0.0;
   double kick_opponent_distance = 0.0;
   double shot_distance = 0.0;
   double dive_min_speed = 0.0;
@@ -84,7 +89,7 @@ class TeamPlay : public Behavior {
   // For reports and tests: this cycle's roles as this player sees them, its own role's name, what it does.
   const TeamRoles& roles() const { return roles_; }
   std::string_view role_name() const;
-  enum class Action { None, Position, Dribble, Kick, WaitSetPlay, Dive, Search };
+  enum class Action { None, Position, Dribble, Kick, WaitSetPlay, Dive, Search, Relocalize };
   Action action() const { return action_; }
   int taker() const { return taker_; }
   const Strategy& strategy() const { return strategy_; }
@@ -123,6 +128,7 @@ class TeamPlay : public Behavior {
   int kicks_started_ = 0;
   int dives_ = 0;
   int overruled_ = 0;
+  double lost_for_ = 0.0;  // s the world model has not been localized
 };
 
 }  // namespace kicklab::agent
