@@ -108,8 +108,8 @@ GoToTargetSettings GoToTargetSettings::from_toml(const toml::table& t, const std
   s.noise = boolean(t, "noise", origin);
   if (t.contains("check_walks")) {
     const double n = at_least(t, "check_walks", 0.0, origin);
-    if (n != std::floor(n) || n > static_cast<double>(kOtherWalks.size())) {
-      throw opt::OptError(origin + ": settings.check_walks must be a whole number 0..6 (the install rule's walks)");
+    if (n != std::floor(n) || n > static_cast<double>(kInstallWalks.size())) {
+      throw opt::OptError(origin + ": settings.check_walks must be a whole number 0..7 (the install rule's walks)");
     }
     s.check_walks = static_cast<int>(n);
   }
@@ -187,7 +187,7 @@ GoToTargetResult score_target_course(const GoToTargetSettings& s, std::vector<Co
 }
 
 std::vector<OtherWalk> draw_check_walks(const GoToTargetSettings& s, std::uint64_t seed) {
-  std::vector<OtherWalk> ways(kOtherWalks.begin(), kOtherWalks.end());
+  std::vector<OtherWalk> ways(kInstallWalks.begin(), kInstallWalks.end());
   std::mt19937_64 rng(seed ^ 0x636865636b57616cULL);  // "checkWal": apart from the course's draws
   std::shuffle(ways.begin(), ways.end(), rng);
   ways.resize(static_cast<std::size_t>(std::clamp(s.check_walks, 0, static_cast<int>(ways.size()))));

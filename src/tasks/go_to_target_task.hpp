@@ -32,13 +32,15 @@
 //   stop_grace_s, stop_weight, fall_penalty_m, noise (bool); optional: held_layers (set name -> TOML text
 //   layered last on that held set, task_settings.hpp: what `experiment walk-progression` holds fixed),
 //   spin_probability (default 0: quick + long + spin <= 1, the rest stops) and spin_s (default [1.5, 3.0]),
-//   check_walks (default 0, at most 6) and check_s (default 10).
+//   check_walks (default 0, at most 7) and check_s (default 10).
 //
-// Check walks (optional, check_walks > 0): after the course, that many of the install rule's other walks
-// (tasks/walk_speed.hpp: backward, sideways, turning in place, random commands), drawn without repeats from
-// the trial's seed, each from standstill for check_s with the learned set; each fall costs fall_penalty_m
-// and fails the trial. The course alone let sets win that fell in a third of those walks (issue 9); with
-// the check the search pays for what `walk-progression --install` refuses.
+// Check walks (optional, check_walks > 0): after the course, that many of the walks the install rule times
+// (tasks/walk_speed.hpp kInstallWalks: forward at the full command, backward, sideways, turning in place,
+// random commands), drawn without repeats from the trial's seed, each from standstill for check_s with the
+// learned set; each fall costs fall_penalty_m and fails the trial. The course alone let sets win that fell
+// in a third of the other walks, and without the forward walk a set learned with the others fell in 6 of 10
+// full-speed starts (issue 9); with the check the search pays for what `walk-progression --install`
+// refuses.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>

@@ -39,7 +39,7 @@ ForwardSpeed forward_from_standstill(const ForwardSpeedConfig& c) {
   check(c, "forward_from_standstill");
   ForwardSpeed f;
   for (int i = 0; i < c.runs; ++i) {
-    const WalkRunResult r = seeded_run(c, i, {{c.window_s, agent::WalkCommand{1.0, 0.0, 0.0, c.set}}});
+    const WalkRunResult r = other_walk_run(c, OtherWalk::Forward, i);
     const double speed = forward_distance(r, 0.0, c.window_s) / c.window_s;
     f.speeds_mps.push_back(speed);
     f.falls += r.fell ? 1 : 0;
@@ -66,6 +66,8 @@ std::string_view other_walk_name(OtherWalk walk) {
       return "turn right";
     case OtherWalk::RandomCommands:
       return "random commands";
+    case OtherWalk::Forward:
+      return "forward";
   }
   return "?";
 }
@@ -76,6 +78,8 @@ WalkRunResult other_walk_run(const ForwardSpeedConfig& c, OtherWalk walk, int i)
     return seeded_run(c, i, {{c.window_s, agent::WalkCommand{forward, side, turn, c.set}}});
   };
   switch (walk) {
+    case OtherWalk::Forward:
+      return full(1.0, 0.0, 0.0);
     case OtherWalk::Backward:
       return full(-1.0, 0.0, 0.0);
     case OtherWalk::Left:

@@ -46,11 +46,16 @@ ForwardSpeed forward_from_standstill(const ForwardSpeedConfig& config);
 // (tasks/walk_trials.hpp, stops included), `runs` seeded runs of each with the same start variations;
 // what tests/agent_walk_sim asks of every shipped set. A set that falls here is not fit to be the agent's
 // walk, however fast it goes forward.
-enum class OtherWalk { Backward, Left, Right, TurnLeft, TurnRight, RandomCommands };
+enum class OtherWalk { Backward, Left, Right, TurnLeft, TurnRight, RandomCommands, Forward };
 inline constexpr std::array<OtherWalk, 6> kOtherWalks{OtherWalk::Backward, OtherWalk::Left,
                                                       OtherWalk::Right, OtherWalk::TurnLeft,
                                                       OtherWalk::TurnRight, OtherWalk::RandomCommands};
-std::string_view other_walk_name(OtherWalk walk);  // "backward", "left", ..., "random commands"
+// What the install rule times a set on: its other walks and the forward walk (forward_from_standstill's).
+inline constexpr std::array<OtherWalk, 7> kInstallWalks{OtherWalk::Forward,  OtherWalk::Backward,
+                                                        OtherWalk::Left,     OtherWalk::Right,
+                                                        OtherWalk::TurnLeft, OtherWalk::TurnRight,
+                                                        OtherWalk::RandomCommands};
+std::string_view other_walk_name(OtherWalk walk);  // "backward", "left", ..., "random commands", "forward"
 // Run i of one other walk (seed + i, the start variations above): what walk_robustness runs, and what the
 // go-to-target task's check walks run on its own seeds.
 WalkRunResult other_walk_run(const ForwardSpeedConfig& config, OtherWalk walk, int i);

@@ -228,8 +228,8 @@ TEST(GoToTargetCourse, SpinLegsTurnInPlaceAndScoreNothing) {
 // costs fall_penalty_m and fails the trial. The shipped walk falls in none, so its fitness is the course's.
 TEST(GoToTargetTask, CheckWalksRunTheInstallRulesWalksAfterTheCourse) {
   std::string text = replaced(read_text(task_path()), "duration_s = 30.0", "duration_s = 4.0");
-  const std::string plain = text;
-  text = replaced(text, "noise = true", "noise = true\ncheck_walks = 2\ncheck_s = 3.0");
+  const std::string plain = replaced(text, "check_walks = 2", "check_walks = 0");
+  text = replaced(text, "check_s = 10.0", "check_s = 3.0");
   const opt::TaskFile file = opt::parse_task_file(text, task_path().string());
   auto task = make_go_to_target_task(file);
   EXPECT_EQ(task->settings().check_walks, 2);
@@ -242,7 +242,7 @@ TEST(GoToTargetTask, CheckWalksRunTheInstallRulesWalksAfterTheCourse) {
     EXPECT_EQ(draw_check_walks(task->settings(), seed), w);
     seen.insert(w.begin(), w.end());
   }
-  EXPECT_EQ(seen.size(), kOtherWalks.size());
+  EXPECT_EQ(seen.size(), kInstallWalks.size());
   const GoToTargetResult r = task->run(file.space.initial(), 5);
   const opt::TaskFile plain_file = opt::parse_task_file(plain, task_path().string());
   const GoToTargetResult course = make_go_to_target_task(plain_file)->run(plain_file.space.initial(), 5);
@@ -256,14 +256,14 @@ TEST(GoToTargetTask, CheckWalksRunTheInstallRulesWalksAfterTheCourse) {
   EXPECT_DOUBLE_EQ(trial.value, r.fitness);
   EXPECT_TRUE(trial.success);
   // A set learned without checks (issue 9's goToTarget run with spins: 0.58 m/s forward, but it fell in 19
-  // of 20 ten-second turns in place): with all six check walks of 10 s, its falls are charged and fail it.
+  // of 20 ten-second turns in place): with all seven check walks of 10 s, its falls are charged and fail it.
   const std::map<std::string, double> learned{
       {"max_step_size_angle", 0.7949}, {"max_step_size_x", 99.40},   {"max_step_size_y", 58.83},
       {"shift_amount", 0.6582},        {"walk_height", 206.45},      {"step_height", 73.05},
       {"fraction_still", 0.3425},      {"fraction_on_ground", 0.1911}, {"phase_length", 0.11916},
       {"default_com_pos_x", -0.1433},  {"pid_step_size_x", 0.05316}, {"pid_step_size_y", 0.05324},
       {"pid_step_size_rot", 0.05907},  {"fwd_offset", 1.1864}};
-  std::string all = replaced(plain, "noise = true", "noise = true\ncheck_walks = 6\ncheck_s = 10.0");
+  std::string all = replaced(plain, "check_walks = 0", "check_walks = 7");
   all = replaced(all, "duration_s = 4.0", "duration_s = 2.0");
   const opt::TaskFile all_file = opt::parse_task_file(all, task_path().string());
   auto all_task = make_go_to_target_task(all_file);
@@ -273,7 +273,7 @@ TEST(GoToTargetTask, CheckWalksRunTheInstallRulesWalksAfterTheCourse) {
   std::printf("the learned set: %d of %d check walks fell:", f.check_falls, f.check_runs);
   for (const std::string& w : f.check_fell) std::printf(" [%s]", w.c_str());
   std::printf("; course %.3f fell %d; fitness %.3f\n", f.progress_m - f.stop_moved_m, f.fell, f.fitness);
-  EXPECT_EQ(f.check_runs, 6);
+  EXPECT_EQ(f.check_runs, 7);
   EXPECT_GE(f.check_falls, 1);
   EXPECT_EQ(f.check_fell.size(), static_cast<std::size_t>(f.check_falls));
   EXPECT_NEAR(f.fitness,
@@ -281,9 +281,10 @@ TEST(GoToTargetTask, CheckWalksRunTheInstallRulesWalksAfterTheCourse) {
               1e-9);
   EXPECT_FALSE(all_task->trial(x, 1).success);
   // Bad values are errors naming the key.
-  for (const char* bad : {"check_walks = 7", "check_walks = 1.5", "check_s = 0.1"}) {
+  for (const char* bad : {"check_walks = 8", "check_walks = 1.5", "check_s = 0.1"}) {
+    const bool walks = std::string(bad).starts_with("check_walks");
     try {
-      make_go_to_target_task(opt::parse_task_file(replaced(plain, "noise = true", std::string("noise = true\n") + bad),
+      make_go_to_target_task(opt::parse_task_file(replaced(plain, walks ? "check_walks = 0" : "check_s = 10.0", bad),
                                                   task_path().string()));
       ADD_FAILURE() << "no error for " << bad;
     } catch (const opt::OptError& e) {
