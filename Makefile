@@ -19,10 +19,11 @@ build: deps configure
 	cmake --build $(BUILD) -j $(JOBS)
 
 # The main job: one full game (2 x 300 s, exact physics) between two built-in teams, printing the score, the
-# goals and the replay path (runs/match-<left>-vs-<right>-s<seed>/replay.log.gz). E.g.
-# `make run RUN_RIGHT=stand RUN_PHYSICS=fast RUN_SEED=3`.
-RUN_LEFT ?= stand
-RUN_RIGHT ?= wiggle
+# goals and the replay path (runs/match-<left>-vs-<right>-s<seed>/replay.log.gz): kicklab's team play, the
+# strategy "final" against "allball" (data/formations/). E.g. `make run RUN_RIGHT=stand RUN_PHYSICS=fast
+# RUN_SEED=3`.
+RUN_LEFT ?= final
+RUN_RIGHT ?= allball
 RUN_PHYSICS ?= exact
 RUN_SEED ?= 0
 run: build

@@ -47,16 +47,17 @@ void plot(const FormationsResult& r, const fs::path& png) {
   opt::PointSeries ours{"kicklab", opt::series_colour(0), {}}, paper{"UT Austin Villa 2011", opt::series_colour(1), {}};
   for (std::size_t i = 0; i < r.rows.size(); ++i) {
     const double x = static_cast<double>(i + 1);
+    double mean = 0.0, se = 0.0;
+    if (paper_formation_result(r.rows[i].right, mean, se)) paper.points.emplace_back(x + 0.1, mean);
+    if (r.rows[i].games == 0) continue;  // every game failed: nothing measured
     ours.points.emplace_back(x, r.rows[i].goal_diff_mean);
     ours.points.emplace_back(x, r.rows[i].goal_diff_mean + r.rows[i].goal_diff_se);
     ours.points.emplace_back(x, r.rows[i].goal_diff_mean - r.rows[i].goal_diff_se);
-    double mean = 0.0, se = 0.0;
-    if (paper_formation_result(r.rows[i].right, mean, se)) paper.points.emplace_back(x + 0.1, mean);
   }
   std::string order;
   for (std::size_t i = 0; i < r.rows.size(); ++i) order += fmt::format("{}{}={}", i ? ", " : "", i + 1, r.rows[i].right);
   opt::plot_points({ours, paper}, "variant (" + order + ")", "goal difference final - variant",
-                   "final against each variant (kicklab: mean and +-1 standard error)", png, opt::PlotOptions{});
+                   "final vs each variant (kicklab: mean, +-1 s.e.)", png, opt::PlotOptions{});
 }
 
 }  // namespace
