@@ -258,6 +258,8 @@ int run_bench_agent(const BenchAgentArgs& a) {
   j["getup_back_success"] = fraction(back);
   j["getup_front_median_s"] = front.median_time;
   j["getup_back_median_s"] = back.median_time;
+  j["getup_front_self_collisions"] = front.self_collisions;
+  j["getup_back_self_collisions"] = back.self_collisions;
   j["getup_median_s"] = median_of(times);
   // The targets: localization < 0.1 m median and < 0.3 m at the 95th percentile, ball < 0.1 m
   // median, get-up 20 of 20 from each side.

@@ -19,6 +19,8 @@
 #include "agent/motion/skill.hpp"
 #include "agent/motion/skill_player.hpp"
 #include "protocol/perception.hpp"
+#include "referee/fouls.hpp"
+#include "referee/referee.hpp"
 #include "robot/model.hpp"
 #include "server/inprocess_agent.hpp"
 #include "server/simulation.hpp"
@@ -88,7 +90,8 @@ bool upright(const Posture& p, const TrialSettings& s, double standing_head_z) {
 
 struct TrialOutcome {
   bool success = false;
-  double time = 0.0;  // s from lying to standing
+  double time = 0.0;      // s from lying to standing
+  int self_collisions = 0;  // the referee's self-collision fouls during the get-up
 };
 
 // Runs cycles until `pred()` or `seconds`; true when pred() held.
@@ -158,6 +161,7 @@ TrialOutcome run_trial(const GetupTrialsConfig& config, const robot::RobotModel&
   if ((down.forward_z < 0.0) != (config.side == FallSide::Front)) return {};  // fell on the other side
 
   // The agent's own get-up: upright for still_time, starting within the time limit.
+  const std::size_t fouls_before = sim.referee().fouls().size();
   double upright_since = -1.0;
   const bool stood = run_until(sim, config.time_limit + s.still_time, [&] {
     const double now = sim.server_time();
@@ -169,8 +173,13 @@ TrialOutcome run_trial(const GetupTrialsConfig& config, const robot::RobotModel&
     if (upright_since >= 0.0 && upright_since - lying_since > config.time_limit) return false;
     return upright_since >= 0.0 && now - upright_since >= s.still_time - 1e-9;
   });
-  if (!stood || upright_since - lying_since > config.time_limit) return {};
-  return {true, upright_since - lying_since};
+  int self_collisions = 0;
+  const std::vector<referee::Foul>& fouls = sim.referee().fouls();
+  for (std::size_t f = fouls_before; f < fouls.size(); ++f) {
+    self_collisions += fouls[f].type == referee::FoulType::SelfCollision ? 1 : 0;
+  }
+  if (!stood || upright_since - lying_since > config.time_limit) return {false, 0.0, self_collisions};
+  return {true, upright_since - lying_since, self_collisions};
 }
 
 }  // namespace
@@ -188,6 +197,7 @@ GetupTrialsResult run_getup_trials(const GetupTrialsConfig& config) {
   result.trials = config.trials;
   for (int t = 0; t < config.trials; ++t) {
     const TrialOutcome o = run_trial(config, model, params, settings, seeds());
+    result.self_collisions += o.self_collisions;
     if (!o.success) continue;
     ++result.successes;
     result.times.push_back(o.time);

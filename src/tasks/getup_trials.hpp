@@ -25,6 +25,9 @@ struct GetupTrialsResult {
   int successes = 0;
   std::vector<double> times;  // s from lying to standing, successful trials only
   double median_time = 0.0;
+  // The referee's self-collision fouls over every trial's get-up (each freezes the colliding joints for
+  // 1 s in a game, which can keep a robot from getting up at all).
+  int self_collisions = 0;
 };
 
 GetupTrialsResult run_getup_trials(const GetupTrialsConfig& config);
