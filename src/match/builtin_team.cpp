@@ -14,6 +14,7 @@
 #include "agent/behavior/play_ball.hpp"
 #include "agent/behavior/team_play.hpp"
 #include "agent/motion/ik_kicks.hpp"
+#include "agent/world/field_model.hpp"
 #include "agent/motion/motion_manager.hpp"
 #include "referee/rules.hpp"
 #include "referee/team_composition.hpp"
@@ -227,7 +228,8 @@ BuiltinPlayer::BuiltinPlayer(const BuiltinPlayerConfig& config) {
     } else if (config.play != "stand") {
       const agent::IkKicks& kicks = agent_->ik_kicks();
       agent_->set_task(std::make_unique<agent::TeamPlay>(
-          agent::load_named_strategy(config.play, config.data_dir), agent::FormationField{},
+          agent::load_named_strategy(config.play, config.data_dir),
+          agent::formation_field(agent::load_default_field_model(config.data_dir)),
           agent::load_default_kickoff_formation(config.data_dir), agent_->parameters(), walk_sets_of(*agent_, config),
           kicks.kicks(), agent::reach_test_of(kicks, agent::KickBallParams::from(agent_->parameters()).reach_samples)));
     }

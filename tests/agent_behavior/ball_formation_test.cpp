@@ -138,6 +138,16 @@ TEST(BallFormation, NoRoleLeavesTheFieldOrLandsOnAnotherWhereverTheBallIs) {
   EXPECT_NEAR(position_of(s, "wingLeft", ball).y(), 9.5, 1e-9);
 }
 
+// The agent's field file gives the formation's field: the struct's defaults are the same numbers.
+TEST(BallFormation, FieldFromTheAgentsFieldFile) {
+  const FormationField f = formation_field(load_default_field_model());
+  EXPECT_DOUBLE_EQ(f.half_length, kField.half_length);
+  EXPECT_DOUBLE_EQ(f.half_width, kField.half_width);
+  EXPECT_DOUBLE_EQ(f.goal_half_width, kField.goal_half_width);
+  EXPECT_DOUBLE_EQ(f.penalty_length, kField.penalty_length);
+  EXPECT_DOUBLE_EQ(f.penalty_half_width, kField.penalty_half_width);
+}
+
 TEST(BallFormation, BadFilesAreErrorsNamingTheFileAndTheKey) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "kicklab_formation_test";
   std::filesystem::create_directories(dir);

@@ -169,6 +169,10 @@ void separate_roles(const Strategy& s, std::vector<Eigen::Vector2d>& p, const Fo
 
 }  // namespace
 
+FormationField formation_field(const FieldModel& f) {
+  return {0.5 * f.length, 0.5 * f.width, 0.5 * f.goal_width, f.penalty_length, 0.5 * f.penalty_width};
+}
+
 std::size_t Strategy::on_ball_role() const {
   for (std::size_t i = 0; i < roles.size(); ++i) {
     if (roles[i].kind == FormationRole::Kind::Ball) return i;

@@ -40,13 +40,16 @@
 #include <string_view>
 #include <vector>
 
+#include "agent/world/field_model.hpp"
+
 namespace kicklab::agent {
 
 struct FormationError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The field in the team frame as the formation needs it (FieldModel's numbers, halved where it helps).
+// The field in the team frame as the formation needs it (FieldModel's numbers, halved where it helps;
+// the defaults are rcssserver3d's, what formation_field gives for data/agent/field.toml).
 struct FormationField {
   double half_length = 15.0;
   double half_width = 10.0;
@@ -88,6 +91,8 @@ inline constexpr std::size_t kFieldPlayers = 10;
 
 // The named strategies kicklab ships (data/formations/<name>.toml).
 inline constexpr std::string_view kStrategyNames[] = {"final", "allball", "static", "defense", "boxes", "nokick"};
+
+FormationField formation_field(const FieldModel& field);
 
 Strategy load_strategy(const std::filesystem::path& file);
 // data/formations/<name>.toml of the data folder (default: KICKLAB_DATA_DIR).

@@ -10,7 +10,6 @@ namespace kicklab::agent {
 
 namespace {
 
-constexpr double kGoalX = 15.0;  // the opponent goal's centre, team frame (PlayBall's)
 constexpr double kPostMargin = 0.2;  // m beyond the posts that still counts as "inside the goal" for a dive
 constexpr double kStep = 0.02;       // s: the dive's prediction step (one cycle)
 
@@ -99,7 +98,7 @@ TeamPlay::TeamPlay(Strategy strategy, FormationField field, KickoffFormation kic
       kicks_(strategy_.kick ? std::move(kicks) : std::vector<IkKickDefinition>{}),
       reach_(std::move(reach)),
       go_(params, sets_),
-      dribble_(params, sets_, Eigen::Vector2d(kGoalX, 0.0)),
+      dribble_(params, sets_, Eigen::Vector2d(field_.half_length, 0.0)),
       kick_params_(KickBallParams::from(params)),
       go_params_(GoToTargetParams::from(params)) {}
 
@@ -139,7 +138,7 @@ void TeamPlay::track_taker(const BehaviorInput& in, const TeamView& view) {
 bool TeamPlay::should_kick(const BehaviorInput& in, const TeamView& view) const {
   if (kicks_.empty()) return false;
   if (own_set_play(in.game.play_mode, in.game.side)) return true;
-  if ((view.ball - Eigen::Vector2d(kGoalX, 0.0)).norm() < params_.shot_distance) return true;
+  if ((view.ball - Eigen::Vector2d(field_.half_length, 0.0)).norm() < params_.shot_distance) return true;
   for (const PlayerEstimate& o : in.players.opponents) {
     if (o.last_seen_time >= 0.0 && in.game.server_time - o.last_seen_time < 1.0 &&
         (o.position - view.ball).norm() < params_.kick_opponent_distance) {
@@ -161,7 +160,7 @@ void TeamPlay::go_to(const BehaviorInput& in, BehaviorOutput& out, const Eigen::
 }
 
 void TeamPlay::play_ball(const BehaviorInput& in, BehaviorOutput& out, const TeamView& view) {
-  const Eigen::Vector2d goal(kGoalX, 0.0);
+  const Eigen::Vector2d goal(field_.half_length, 0.0);  // the opponent goal's centre
   if (!may_play_ball(in.game.play_mode, in.game.side)) {
     // The opponents' set play: wait on the own goal's side of the ball, out of its way.
     kick_.reset();

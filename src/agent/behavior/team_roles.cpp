@@ -33,12 +33,7 @@ TeamRoles decide_team_roles(const Strategy& s, const FormationField& field, cons
   } else {
     goalie = {TeamRole::kGoalie, goalie_position(s.goalie, view.ball, field), false};
   }
-  std::vector<int> kinds(n);  // the TeamRole::role of each target
-  for (std::size_t i = 0; i < n; ++i) kinds[i] = static_cast<int>(i);
-  if (out.goalie_on_ball && on_ball < n) {
-    targets[on_ball] = cover_position(s.goalie, field);
-    kinds[on_ball] = TeamRole::kCover;
-  }
+  if (out.goalie_on_ball && on_ball < n) targets[on_ball] = cover_position(s.goalie, field);  // the cover role
 
   if (s.all_ball) {
     for (int u = kFirstFieldUnum; u <= kTeamSize; ++u) {
@@ -90,8 +85,9 @@ TeamRoles decide_team_roles(const Strategy& s, const FormationField& field, cons
   for (std::size_t i = 0; i < players.size(); ++i) {
     const std::size_t r = static_cast<std::size_t>(role_of_player[i]);
     const int unum = static_cast<int>(i) + kFirstFieldUnum;
-    const bool plays = kinds[r] == static_cast<int>(on_ball) && r == on_ball;
-    out.of_unum[unum - 1] = {kinds[r], targets[r], plays};
+    const bool plays = r == on_ball && !out.goalie_on_ball;
+    const int role = r == on_ball && out.goalie_on_ball ? TeamRole::kCover : static_cast<int>(r);
+    out.of_unum[unum - 1] = {role, targets[r], plays};
     if (plays) out.on_ball_unum = unum;
   }
   return out;
